@@ -1,0 +1,257 @@
+/**
+ * The one place that touches Cesium's private renderer API.
+ *
+ * DrawCommand, Texture3D, Framebuffer, ShaderProgram and the rest are exported
+ * by `cesium` at run time but are marked `@private` and have no declarations in
+ * Cesium.d.ts, so they may change between releases. Everything the library
+ * needs from them is declared here, narrowly, and every other module imports
+ * them from this file: a Cesium upgrade that changes one of them touches this
+ * file only.
+ *
+ * Checked against CesiumJS 1.145 (@cesium/engine 26.3).
+ */
+import * as Cesium from "cesium";
+
+// ---------------------------------------------------------------------------
+// Narrow structural types of the private classes.
+// ---------------------------------------------------------------------------
+
+/** Anything a primitive must release in `destroy()`. */
+export interface Destroyable {
+  isDestroyed(): boolean;
+  destroy(): undefined;
+}
+
+/** `Context`: the WebGL context wrapper (`frameState.context`). */
+export interface Context {
+  readonly webgl2: boolean;
+  readonly _gl: WebGL2RenderingContext | WebGLRenderingContext;
+  /** OES_texture_float_linear: FLOAT textures can be filtered linearly. */
+  readonly textureFloatLinear: boolean;
+  /** EXT_color_buffer_float: FLOAT textures can be framebuffer attachments. */
+  readonly colorBufferFloat: boolean;
+  readonly floatBlend: boolean;
+  readonly depthTexture: boolean;
+  readonly drawingBufferWidth: number;
+  readonly drawingBufferHeight: number;
+  readonly uniformState: unknown;
+  /** Draws a full-screen quad; Cesium caches its vertex array on the context. */
+  getViewportQuadVertexArray(): VertexArray;
+}
+
+/** The subset of `FrameState` a primitive reads. */
+export interface FrameState {
+  readonly context: Context;
+  readonly commandList: Array<DrawCommand | ComputeCommand | ClearCommand>;
+  readonly passes: {
+    readonly render: boolean;
+    readonly pick: boolean;
+    readonly pickVoxel?: boolean;
+    readonly depth: boolean;
+    readonly postProcess?: boolean;
+    readonly offscreen?: boolean;
+  };
+  readonly time: Cesium.JulianDate;
+  readonly frameNumber: number;
+  readonly mode: Cesium.SceneMode;
+  readonly camera: Cesium.Camera;
+  readonly cullingVolume: Cesium.CullingVolume;
+  readonly pixelRatio: number;
+  readonly useLogDepth: boolean;
+  readonly verticalExaggeration: number;
+  readonly verticalExaggerationRelativeHeight: number;
+  readonly afterRender: Array<() => void>;
+}
+
+export interface Texture extends Destroyable {
+  readonly width: number;
+  readonly height: number;
+  readonly sizeInBytes: number;
+  copyFrom(options: { source: unknown; xOffset?: number; yOffset?: number; skipColorSpaceConversion?: boolean }): void;
+}
+
+export interface Texture3D extends Destroyable {
+  readonly width: number;
+  readonly height: number;
+  readonly depth: number;
+  readonly sizeInBytes: number;
+  copyFrom(options: {
+    source: { width: number; height: number; depth: number; arrayBufferView: ArrayBufferView };
+    xOffset?: number;
+    yOffset?: number;
+    zOffset?: number;
+  }): void;
+}
+
+export interface Framebuffer extends Destroyable {
+  getColorTexture(index: number): Texture;
+  readonly depthTexture: Texture | undefined;
+  readonly numberOfColorAttachments: number;
+}
+
+export type ShaderProgram = Destroyable;
+export type VertexArray = Destroyable;
+export type Buffer = Destroyable;
+export type RenderState = object;
+export type Sampler = object;
+
+export interface ShaderSource {
+  readonly sources: string[];
+  readonly defines: string[];
+}
+
+export interface DrawCommand {
+  owner: unknown;
+  pass: number;
+  vertexArray: VertexArray | undefined;
+  shaderProgram: ShaderProgram | undefined;
+  renderState: RenderState | undefined;
+  framebuffer: Framebuffer | undefined;
+  uniformMap: Record<string, () => unknown> | undefined;
+  primitiveType: Cesium.PrimitiveType;
+  count: number | undefined;
+  instanceCount: number;
+  boundingVolume: Cesium.BoundingSphere | undefined;
+  modelMatrix: Cesium.Matrix4 | undefined;
+  cull: boolean;
+  occlude: boolean;
+  executeInClosestFrustum: boolean;
+  pickOnly: boolean;
+}
+
+export interface ComputeCommand {
+  owner: unknown;
+  fragmentShaderSource: ShaderSource | undefined;
+  shaderProgram: ShaderProgram | undefined;
+  uniformMap: Record<string, () => unknown> | undefined;
+  outputTexture: Texture | undefined;
+  persists: boolean;
+  preExecute: ((command: ComputeCommand) => void) | undefined;
+  postExecute: ((texture: Texture) => void) | undefined;
+}
+
+export interface ClearCommand {
+  color: Cesium.Color | undefined;
+  depth: number | undefined;
+  framebuffer: Framebuffer | undefined;
+  renderState: RenderState | undefined;
+  owner: unknown;
+}
+
+// ---------------------------------------------------------------------------
+// Constructor and namespace shapes.
+// ---------------------------------------------------------------------------
+
+interface PrivateCesium {
+  DrawCommand: new (options?: Partial<DrawCommand>) => DrawCommand;
+  ComputeCommand: new (options?: Partial<ComputeCommand>) => ComputeCommand;
+  ClearCommand: new (options?: Partial<ClearCommand>) => ClearCommand;
+  ShaderProgram: {
+    fromCache(options: {
+      context: Context;
+      vertexShaderSource: string | ShaderSource;
+      fragmentShaderSource: string | ShaderSource;
+      attributeLocations?: Record<string, number>;
+    }): ShaderProgram;
+  };
+  ShaderSource: new (options: { sources?: string[]; defines?: string[]; pickColorQualifier?: string }) => ShaderSource;
+  Texture: new (options: {
+    context: Context;
+    width: number;
+    height: number;
+    pixelFormat?: number;
+    pixelDatatype?: number;
+    sampler?: Sampler;
+    flipY?: boolean;
+    source?: { width: number; height: number; arrayBufferView: ArrayBufferView };
+  }) => Texture;
+  Texture3D: new (options: {
+    context: Context;
+    width: number;
+    height: number;
+    depth: number;
+    pixelFormat?: number;
+    pixelDatatype?: number;
+    sampler?: Sampler;
+    flipY?: boolean;
+    source?: { width: number; height: number; depth: number; arrayBufferView: ArrayBufferView };
+  }) => Texture3D;
+  Framebuffer: new (options: {
+    context: Context;
+    colorTextures?: Texture[];
+    depthTexture?: Texture;
+    depthStencilTexture?: Texture;
+    destroyAttachments?: boolean;
+  }) => Framebuffer;
+  RenderState: { fromCache(state?: object): RenderState };
+  Sampler: new (options: {
+    wrapS?: number;
+    wrapT?: number;
+    wrapR?: number;
+    minificationFilter?: number;
+    magnificationFilter?: number;
+  }) => Sampler;
+  VertexArray: {
+    fromGeometry(options: {
+      context: Context;
+      geometry: Cesium.Geometry;
+      attributeLocations: Record<string, number>;
+      bufferUsage?: number;
+      interleave?: boolean;
+    }): VertexArray;
+  };
+  Buffer: {
+    createVertexBuffer(options: {
+      context: Context;
+      typedArray?: ArrayBufferView;
+      sizeInBytes?: number;
+      usage: number;
+    }): Buffer;
+  };
+  BufferUsage: { STATIC_DRAW: number; DYNAMIC_DRAW: number; STREAM_DRAW: number };
+  Pass: {
+    readonly ENVIRONMENT: number;
+    readonly COMPUTE: number;
+    readonly GLOBE: number;
+    readonly TERRAIN_CLASSIFICATION: number;
+    readonly CESIUM_3D_TILE: number;
+    readonly VOXELS: number;
+    readonly OPAQUE: number;
+    readonly TRANSLUCENT: number;
+    readonly OVERLAY: number;
+  };
+  ContextLimits: {
+    readonly maximumTextureSize: number;
+    readonly maximum3DTextureSize: number;
+    readonly maximumTextureImageUnits: number;
+  };
+  TextureMinificationFilter: { NEAREST: number; LINEAR: number };
+  TextureMagnificationFilter: { NEAREST: number; LINEAR: number };
+  TextureWrap: { CLAMP_TO_EDGE: number; REPEAT: number };
+}
+
+const privateCesium = Cesium as unknown as PrivateCesium;
+
+export const DrawCommand = privateCesium.DrawCommand;
+export const ComputeCommand = privateCesium.ComputeCommand;
+export const ClearCommand = privateCesium.ClearCommand;
+export const ShaderProgram = privateCesium.ShaderProgram;
+export const ShaderSource = privateCesium.ShaderSource;
+export const Texture = privateCesium.Texture;
+export const Texture3D = privateCesium.Texture3D;
+export const Framebuffer = privateCesium.Framebuffer;
+export const RenderState = privateCesium.RenderState;
+export const Sampler = privateCesium.Sampler;
+export const VertexArray = privateCesium.VertexArray;
+export const Buffer = privateCesium.Buffer;
+export const BufferUsage = privateCesium.BufferUsage;
+export const Pass = privateCesium.Pass;
+export const ContextLimits = privateCesium.ContextLimits;
+export const TextureMinificationFilter = privateCesium.TextureMinificationFilter;
+export const TextureMagnificationFilter = privateCesium.TextureMagnificationFilter;
+export const TextureWrap = privateCesium.TextureWrap;
+
+/** The private `scene.context`; Cesium.d.ts does not declare it. */
+export function contextOf(scene: Cesium.Scene): Context {
+  return (scene as unknown as { context: Context }).context;
+}

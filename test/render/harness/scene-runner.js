@@ -1,0 +1,89 @@
+// Browser side of the render harness: builds the scene a case describes,
+// renders it deterministically and hands back the canvas as a PNG data URL.
+// Rendering is driven by hand (useDefaultRenderLoop: false) so every run
+// draws the same frames with the same camera, clock and seed.
+/* global Cesium */
+import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
+
+/** @type {string[]} */
+const webglErrors = [];
+
+function checkWebGLErrors(viewer) {
+  const gl = viewer.scene.context._gl;
+  for (let error = gl.getError(); error !== gl.NO_ERROR; error = gl.getError()) {
+    webglErrors.push(`WebGL error 0x${error.toString(16)}`);
+  }
+}
+
+function renderFrame(viewer) {
+  viewer.resize();
+  viewer.render();
+  checkWebGLErrors(viewer);
+}
+
+/** Renders until the globe has no tile left to load (and a few frames more to settle). */
+async function renderUntilLoaded(viewer, maxFrames) {
+  let settled = 0;
+  for (let frame = 0; frame < maxFrames; frame++) {
+    renderFrame(viewer);
+    settled = viewer.scene.globe.tilesLoaded ? settled + 1 : 0;
+    if (settled >= 3) return frame + 1;
+    // Let tile requests, workers and image decodes finish between frames.
+    await new Promise((resolve) => setTimeout(resolve, 30));
+  }
+  throw new Error(`globe tiles still loading after ${maxFrames} frames`);
+}
+
+/**
+ * @param {{
+ *   width: number, height: number,
+ *   camera: { longitude: number, latitude: number, height: number, heading?: number, pitch?: number, roll?: number },
+ *   time: string, frames?: number, msaaSamples?: number, logarithmicDepthBuffer?: boolean,
+ *   setup?: string, options?: Record<string, unknown>
+ * }} spec
+ */
+async function runScene(spec) {
+  const container = document.getElementById("viewer");
+  container.style.width = `${spec.width}px`;
+  container.style.height = `${spec.height}px`;
+  const viewer = createOfflineViewer(container, {
+    useDefaultRenderLoop: false,
+    animation: false,
+    timeline: false,
+    msaaSamples: spec.msaaSamples ?? 1,
+    contextOptions: { webgl: { preserveDrawingBuffer: true } },
+  });
+  window.viewer = viewer;
+  viewer.scene.renderError.addEventListener((_scene, error) => {
+    webglErrors.push(`render error: ${error?.stack ?? error}`);
+  });
+  if (spec.logarithmicDepthBuffer !== undefined) {
+    viewer.scene.logarithmicDepthBuffer = spec.logarithmicDepthBuffer;
+  }
+  viewer.clock.shouldAnimate = false;
+  viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(spec.time);
+  setView(viewer, spec.camera);
+
+  let context = {};
+  if (spec.setup) {
+    const module = await import(spec.setup);
+    context = (await module.setup(viewer, window.CesiumTyphoon, spec.options ?? {})) ?? {};
+  }
+
+  const loadFrames = await renderUntilLoaded(viewer, 200);
+  for (let frame = 0; frame < (spec.frames ?? 1); frame++) {
+    if (context.beforeFrame) await context.beforeFrame(frame);
+    renderFrame(viewer);
+  }
+  const canvas = viewer.scene.canvas;
+  return {
+    png: canvas.toDataURL("image/png"),
+    width: canvas.width,
+    height: canvas.height,
+    loadFrames,
+    webglErrors: [...webglErrors],
+  };
+}
+
+window.runScene = runScene;
+window.sceneRunnerReady = true;
