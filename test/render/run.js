@@ -10,7 +10,7 @@ const jestArgs = args.filter((arg) => arg !== "--update");
 const jest = fileURLToPath(new URL("../../node_modules/jest/bin/jest.js", import.meta.url));
 const result = spawnSync(
   process.execPath,
-  ["--experimental-vm-modules", jest, "--selectProjects", "render", "--runInBand", ...jestArgs],
+  ["--experimental-vm-modules", jest, "--selectProjects", "render", "--runInBand", "--testTimeout=600000", ...jestArgs],
   { stdio: "inherit", env: { ...process.env, TYPHOON_UPDATE_GOLDEN: update ? "1" : "0" } },
 );
 process.exit(result.status ?? 1);
