@@ -1,0 +1,87 @@
+// @ts-check
+// CF decoding of stored values (CF conventions §2.5.1 and §8.1): which raw values are missing,
+// and how packed integers become physical values.
+
+/**
+ * @typedef {object} Decoding
+ * @property {number[]} missingRaw stored values that mean "no data" (`_FillValue`, `missing_value`)
+ * @property {number} validMinRaw smallest valid stored value (-Infinity when unbounded)
+ * @property {number} validMaxRaw largest valid stored value (Infinity when unbounded)
+ * @property {number} scale `scale_factor`, 1 when absent
+ * @property {number} offset `add_offset`, 0 when absent
+ */
+
+/**
+ * @param {import("./types.js").AttributeValue | undefined} value
+ * @returns {number[]}
+ */
+function numbers(value) {
+  if (typeof value === "number") return [value];
+  if (Array.isArray(value)) return value;
+  return [];
+}
+
+/**
+ * Reads the CF decoding attributes of a variable. Following CF, `_FillValue`, `missing_value` and
+ * the valid range are in the stored (packed) type, so they are compared before unpacking.
+ * @param {Record<string, import("./types.js").AttributeValue>} attributes
+ * @returns {Decoding}
+ */
+export function decodingOf(attributes) {
+  const missing = [...numbers(attributes._FillValue), ...numbers(attributes.missing_value)];
+  const range = numbers(attributes.valid_range);
+  const [validMin] = numbers(attributes.valid_min);
+  const [validMax] = numbers(attributes.valid_max);
+  const [scale] = numbers(attributes.scale_factor);
+  const [offset] = numbers(attributes.add_offset);
+  return {
+    // A NaN fill value (as the CDS writes) needs no test: NaN stays NaN through unpacking.
+    missingRaw: missing.filter((value) => !Number.isNaN(value)),
+    validMinRaw: range.length === 2 ? range[0] : (validMin ?? -Infinity),
+    validMaxRaw: range.length === 2 ? range[1] : (validMax ?? Infinity),
+    scale: scale ?? 1,
+    offset: offset ?? 0,
+  };
+}
+
+/**
+ * Applies CF decoding: missing and out-of-range stored values become NaN, the rest
+ * `raw * scale_factor + add_offset`. O(n) with no allocation besides the result.
+ * @param {import("./types.js").TypedArray} raw stored values
+ * @param {Decoding} decoding from {@link decodingOf}
+ * @returns {Float32Array}
+ */
+export function decodeToFloat32(raw, decoding) {
+  return /** @type {Float32Array} */ (decodeInto(new Float32Array(raw.length), raw, decoding));
+}
+
+/**
+ * Like {@link decodeToFloat32} but in float64, for coordinates (int64 seconds since 1970 stay exact).
+ * @param {import("./types.js").TypedArray} raw
+ * @param {Decoding} decoding
+ * @returns {Float64Array}
+ */
+export function decodeToFloat64(raw, decoding) {
+  return /** @type {Float64Array} */ (decodeInto(new Float64Array(raw.length), raw, decoding));
+}
+
+/**
+ * @param {Float32Array | Float64Array} out
+ * @param {import("./types.js").TypedArray} raw
+ * @param {Decoding} decoding
+ */
+function decodeInto(out, raw, decoding) {
+  const { missingRaw, validMinRaw, validMaxRaw, scale, offset } = decoding;
+  const identity = scale === 1 && offset === 0;
+  // BigInt arrays are compared as numbers: exact for every value below 2^53.
+  const isBig = raw instanceof BigInt64Array || raw instanceof BigUint64Array;
+  for (let index = 0; index < raw.length; index++) {
+    const value = isBig ? Number(raw[index]) : /** @type {number} */ (raw[index]);
+    if (value < validMinRaw || value > validMaxRaw || (missingRaw.length > 0 && missingRaw.includes(value))) {
+      out[index] = NaN;
+    } else {
+      out[index] = identity ? value : value * scale + offset;
+    }
+  }
+  return out;
+}

@@ -1,0 +1,237 @@
+// @ts-check
+// writeTileSet: slabs in, a tile set folder out. It streams one slab (one
+// variable at one time) at a time, so peak memory is about one slab and its
+// coarsest levels, whatever the number of time steps.
+import { mkdir, readFile, writeFile } from "node:fs/promises";
+import { dirname, join, resolve } from "node:path";
+import { DataError } from "../errors.js";
+import { buildManifest, TILE_URL_TEMPLATE, tileUrl } from "./manifest.js";
+import { prepareOutput } from "./output.js";
+import { encodeTilePng } from "./png.js";
+import { downsample, extractTile, pyramidLevels, tileRanges, TILE_MAX_COLUMNS } from "./pyramid.js";
+import { encodeCodes, maxErrorOf, missingCodeFor, quantizationFor } from "./quantize.js";
+import { checkWriterOptions } from "./writer-options.js";
+
+/**
+ * @typedef {import("./manifest.js").Manifest} Manifest
+ * @typedef {import("./manifest.js").Grid} Grid
+ * @typedef {import("./manifest.js").VariableEntry} VariableEntry
+ * @typedef {import("./manifest.js").Source} Source
+ * @typedef {import("./pyramid.js").Level} Level
+ * @typedef {import("./writer-options.js").VariableSpec} VariableSpec
+ * @typedef {{
+ *   outDir: string, force?: boolean, grid: Grid, times: string[], variables: VariableSpec[],
+ *   readSlab: (variable: string, timeIndex: number) => Promise<Float32Array>,
+ *   bits: 8 | 16,
+ *   provenance: { sources: Source[], conversions: string[], options: Record<string, unknown> },
+ *   onProgress?: (done: number, total: number) => void,
+ *   signal?: AbortSignal,
+ * }} WriteTileSetOptions
+ * @typedef {{ manifest: Manifest, outDir: string, tileCount: number, bytesWritten: number,
+ *   maxErrors: Record<string, number> }} WriteTileSetResult
+ */
+
+/** Tiles are always written with the current template; the manifest records it. */
+const LAYOUT = { tiles: { url: TILE_URL_TEMPLATE } };
+
+/**
+ * Writes a tile set: every variable at every time step, quantized to `bits`, as a quadtree pyramid of PNG tiles
+ * plus manifest.json (docs/tiles.md). All of it goes into a temporary folder beside outDir that is renamed to outDir
+ * at the end; on any error or abort the temporary folder is removed and outDir is left as it was.
+ * @example
+ * await writeTileSet({ outDir: "tiles", grid, times, variables: [{ name: "u", units: "m s-1", role: "u" }],
+ *   readSlab: async (name, t) => slabs[name][t], bits: 16, provenance: { sources, conversions: [], options: {} } });
+ * @param {WriteTileSetOptions} options readSlab returns nx × ny × nz values, index x + nx × (y + ny × z), y from the
+ *   south, z from the lowest height, NaN = missing; it is called once per variable and time, in time order.
+ *   onProgress is called after each tile with (tiles done, tiles in all). signal aborts between tiles.
+ * @returns {Promise<WriteTileSetResult>} maxErrors: per variable, the worst |decoded − exact| over all tiles
+ * @throws {import("../errors.js").UsageError} for wrong options or an --out that exists (without force), before any work
+ * @throws {DataError} for a slab of the wrong size, all missing, or with infinite values
+ */
+export async function writeTileSet(options) {
+  checkWriterOptions(options);
+  options.signal?.throwIfAborted();
+  const output = await prepareOutput(options.outDir, { force: options.force });
+  try {
+    const written = await writeInto(output.tmpDir, options);
+    await output.commit();
+    return { ...written, outDir: resolve(options.outDir) };
+  } catch (error) {
+    await output.abort();
+    throw error;
+  }
+}
+
+/**
+ * @param {string} dir the temporary folder
+ * @param {WriteTileSetOptions} options
+ * @returns {Promise<Omit<WriteTileSetResult, "outDir">>}
+ */
+async function writeInto(dir, options) {
+  const { grid, times, variables, bits } = options;
+  const levels = pyramidLevels(grid);
+  const tilesPerSlab = levels.reduce((sum, level) => sum + level.tilesX * level.tilesY, 0);
+  const sink = tileSink(dir, tilesPerSlab * times.length * variables.length, options.onProgress);
+  /** @type {Record<string, VariableEntry>} */
+  const entries = {};
+  for (const variable of variables) entries[variable.name] = emptyEntry(variable, bits);
+  for (let timeIndex = 0; timeIndex < times.length; timeIndex++) {
+    for (const variable of variables) {
+      options.signal?.throwIfAborted();
+      const slab = await options.readSlab(variable.name, timeIndex);
+      const where = `variable ${variable.name} at time ${times[timeIndex]}`;
+      const q = checkedQuantization(slab, grid, bits, sourceFileOf(options, variable.name), where);
+      const entry = entries[variable.name];
+      entry.quantization.push({ offset: q.offset, scale: q.scale });
+      entry.min = Math.min(entry.min, q.min);
+      entry.max = Math.max(entry.max, q.max);
+      const slabError = await writeSlab(
+        slab,
+        q,
+        { grid, levels, bits, signal: options.signal },
+        (level, x, y) => tileUrl(LAYOUT, variable.name, timeIndex, level, x, y),
+        sink.save,
+      );
+      entry.maxError = Math.max(entry.maxError, slabError);
+    }
+  }
+  const provenance = await provenanceOf(options);
+  const manifest = buildManifest({ grid, times, variables: entries, levels, maxColumns: TILE_MAX_COLUMNS, provenance });
+  // Written last: a folder with manifest.json is a complete tile set.
+  await sink.save("manifest.json", new TextEncoder().encode(`${JSON.stringify(manifest, null, 2)}\n`), false);
+  /** @type {Record<string, number>} */
+  const maxErrors = {};
+  for (const [name, entry] of Object.entries(entries)) maxErrors[name] = entry.maxError;
+  return { manifest, tileCount: sink.count(), bytesWritten: sink.bytes(), maxErrors };
+}
+
+/**
+ * Writes every tile of every level of one slab and returns the worst quantization error over those levels.
+ * The coarse levels are computed from the slab one at a time and dropped once written.
+ * @param {Float32Array} slab
+ * @param {import("./quantize.js").Quantization} q the slab's quantization, used for all its levels
+ * @param {{ grid: Grid, levels: Level[], bits: 8 | 16, signal?: AbortSignal }} context
+ * @param {(level: number, x: number, y: number) => string} urlOf
+ * @param {(url: string, bytes: Uint8Array, isTile: boolean) => Promise<void>} save
+ * @returns {Promise<number>}
+ */
+async function writeSlab(slab, q, context, urlOf, save) {
+  const { grid, levels, bits } = context;
+  const nz = grid.heights.length;
+  let worstError = 0;
+  for (const [levelIndex, level] of levels.entries()) {
+    const { values, nx, ny } = downsample(slab, grid.longitude.count, grid.latitude.count, nz, level.factor);
+    worstError = Math.max(worstError, maxErrorOf(values, q, bits));
+    for (const range of tileRanges(level)) {
+      context.signal?.throwIfAborted();
+      const samples = extractTile(values, nx, ny, nz, range.x0, range.y0, range.width, range.height);
+      const codes = encodeCodes(samples, q, bits);
+      await save(
+        urlOf(levelIndex, range.x, range.y),
+        encodeTilePng({ width: range.width, height: range.height * nz, codes }),
+        true,
+      );
+    }
+  }
+  return worstError;
+}
+
+/**
+ * Writes files under dir, creating folders once each, and counts tiles and bytes.
+ * @param {string} dir
+ * @param {number} totalTiles
+ * @param {((done: number, total: number) => void) | undefined} onProgress
+ */
+function tileSink(dir, totalTiles, onProgress) {
+  const madeFolders = new Set();
+  let tiles = 0;
+  let bytes = 0;
+  return {
+    count: () => tiles,
+    bytes: () => bytes,
+    /** @param {string} url @param {Uint8Array} content @param {boolean} isTile */
+    async save(url, content, isTile) {
+      const path = join(dir, url);
+      const folder = dirname(path);
+      if (!madeFolders.has(folder)) await mkdir(folder, { recursive: true });
+      madeFolders.add(folder);
+      await writeFile(path, content);
+      bytes += content.length;
+      if (!isTile) return;
+      tiles++;
+      onProgress?.(tiles, totalTiles);
+    },
+  };
+}
+
+/**
+ * The slab's quantization, after checking the slab is usable.
+ * @param {Float32Array} slab
+ * @param {Grid} grid
+ * @param {8 | 16} bits
+ * @param {string} file the source file for error messages
+ * @param {string} where "variable … at time …"
+ * @returns {import("./quantize.js").Quantization}
+ * @throws {DataError}
+ */
+function checkedQuantization(slab, grid, bits, file, where) {
+  const expected = grid.longitude.count * grid.latitude.count * grid.heights.length;
+  if (!(slab instanceof Float32Array) || slab.length !== expected) {
+    const got = slab instanceof Float32Array ? `${slab.length} values` : "no Float32Array";
+    throw new DataError(file, `${where}: read ${got}, expected ${expected} (longitude × latitude × levels)`);
+  }
+  const q = quantizationFor(slab, bits);
+  if (q.validCount === 0) throw new DataError(file, `${where}: all values missing`);
+  if (!Number.isFinite(q.min) || !Number.isFinite(q.max)) {
+    throw new DataError(file, `${where}: holds infinite values (only NaN marks missing data)`);
+  }
+  return q;
+}
+
+/**
+ * @param {VariableSpec} variable
+ * @param {8 | 16} bits
+ * @returns {VariableEntry}
+ */
+function emptyEntry(variable, bits) {
+  return {
+    role: variable.role,
+    units: variable.units,
+    longName: variable.longName ?? variable.name,
+    ...(variable.standardName === undefined ? {} : { standardName: variable.standardName }),
+    bits,
+    missingCode: missingCodeFor(bits),
+    quantization: [],
+    maxError: 0,
+    min: Infinity,
+    max: -Infinity,
+  };
+}
+
+/**
+ * The source file a variable came from, for error messages; the first source when none lists it.
+ * @param {WriteTileSetOptions} options
+ * @param {string} name
+ */
+function sourceFileOf(options, name) {
+  const sources = options.provenance.sources;
+  const source = sources.find((candidate) => candidate.variables.includes(name)) ?? sources[0];
+  return source ? source.file : `readSlab("${name}")`;
+}
+
+/**
+ * @param {WriteTileSetOptions} options
+ * @returns {Promise<import("./manifest.js").Provenance>}
+ */
+async function provenanceOf(options) {
+  const pkg = JSON.parse(await readFile(new URL("../../package.json", import.meta.url), "utf8"));
+  return {
+    tool: "typhoon-tiles",
+    toolVersion: String(pkg.version),
+    created: new Date().toISOString().replace(/\.\d+Z$/, "Z"),
+    sources: options.provenance.sources,
+    conversions: options.provenance.conversions,
+    // bits last: the manifest records what was written, whatever the caller's options said.
+    options: { ...options.provenance.options, bits: options.bits },
+  };
+}
