@@ -10,9 +10,15 @@ import { DataError, UsageError } from "../errors.js";
 
 /** Subcommands, loaded on demand so `inspect` never pays for the PNG encoder. */
 const COMMANDS = /** @type {Record<string, { summary: string, load: () => Promise<{ run: Command["run"] }> }>} */ ({
-  inspect: { summary: "print the dimensions, variables and detected roles of NetCDF files", load: () => import("./inspect.js") },
+  inspect: {
+    summary: "print the dimensions, variables and detected roles of NetCDF files",
+    load: () => import("./inspect.js"),
+  },
   build: { summary: "build a texture tile set from NetCDF files", load: () => import("./build.js") },
-  synth: { summary: "write the synthetic Super Typhoon Hato (2017) sample as NetCDF", load: () => import("./synth.js") },
+  synth: {
+    summary: "write the synthetic Super Typhoon Hato (2017) sample as NetCDF",
+    load: () => import("./synth.js"),
+  },
 });
 
 function version() {

@@ -228,6 +228,8 @@ interface PrivateCesium {
   TextureMinificationFilter: { NEAREST: number; LINEAR: number };
   TextureMagnificationFilter: { NEAREST: number; LINEAR: number };
   TextureWrap: { CLAMP_TO_EDGE: number; REPEAT: number };
+  PixelFormat: { readonly RED: number };
+  PixelDatatype: { readonly HALF_FLOAT: number; readonly FLOAT: number };
 }
 
 const privateCesium = Cesium as unknown as PrivateCesium;
@@ -250,6 +252,10 @@ export const ContextLimits = privateCesium.ContextLimits;
 export const TextureMinificationFilter = privateCesium.TextureMinificationFilter;
 export const TextureMagnificationFilter = privateCesium.TextureMagnificationFilter;
 export const TextureWrap = privateCesium.TextureWrap;
+/** Single-channel texture format (R16F / R32F with the datatypes below). */
+export const PixelFormat = privateCesium.PixelFormat;
+/** HALF_FLOAT (R16F, linearly filterable on WebGL2) and FLOAT (R32F, linear only with OES_texture_float_linear). */
+export const PixelDatatype = privateCesium.PixelDatatype;
 
 /** The private `scene.context`; Cesium.d.ts does not declare it. */
 export function contextOf(scene: Cesium.Scene): Context {

@@ -1,0 +1,152 @@
+import { DataUsageError } from "./errors";
+import type { GridAxis, LevelMeta, Manifest } from "./manifestTypes";
+
+/** Metres per degree of latitude (and of longitude on the equator) on the WGS84 equatorial radius. */
+export const METRES_PER_DEGREE = (6378137 * Math.PI) / 180;
+
+/**
+ * The coarsest pyramid level whose cells look small enough, like 3D Tiles'
+ * screen-space error: a level's error is its cell size in metres (the larger of
+ * its longitude step at the grid's mid-latitude and its latitude step) divided
+ * by `metresPerPixel`.
+ *
+ * @param manifest - The tile set.
+ * @param metresPerPixel - Ground size of one screen pixel at the volume, metres (> 0).
+ * @param maximumScreenSpaceError - Largest acceptable cell size on screen, pixels (> 0); 3D Tiles' default is 16.
+ * @returns A level index; the finest when none is fine enough. Performance: O(levels).
+ */
+export function selectLevel(manifest: Manifest, metresPerPixel: number, maximumScreenSpaceError: number): number {
+  if (!(metresPerPixel > 0)) {
+    throw new DataUsageError(`selectLevel: metresPerPixel must be a number > 0, got ${metresPerPixel}.`);
+  }
+  if (!(maximumScreenSpaceError > 0)) {
+    throw new DataUsageError(
+      `selectLevel: maximumScreenSpaceError must be a number > 0, got ${maximumScreenSpaceError}.`,
+    );
+  }
+  const levels = manifest.tiles.levels;
+  const latitude = manifest.grid.latitude;
+  const midLatitudeRad = ((latitude.start + ((latitude.count - 1) * latitude.step) / 2) * Math.PI) / 180;
+  const cosine = Math.cos(midLatitudeRad);
+  for (let l = 0; l < levels.length; l++) {
+    const cellM = Math.max(levels[l].longitude.step * cosine, levels[l].latitude.step) * METRES_PER_DEGREE;
+    if (cellM / metresPerPixel <= maximumScreenSpaceError) return l;
+  }
+  return levels.length - 1;
+}
+
+/** Bytes of one whole-level volume at `bytesPerSample` (2 for R16F, 4 for R32F or Float32Array). */
+export function levelVolumeBytes(manifest: Manifest, level: number, bytesPerSample: number): number {
+  const meta = manifest.tiles.levels[level];
+  return meta.longitude.count * meta.latitude.count * manifest.grid.heights.length * bytesPerSample;
+}
+
+/**
+ * The finest level at or below `level` whose `volumeCount` whole-level volumes
+ * fit in `budgetBytes` and whose every side is at most `maximumSize` texels.
+ *
+ * @returns A level index, or undefined when not even level 0 fits. Performance: O(levels).
+ */
+export function fitLevelToBudget(
+  manifest: Manifest,
+  level: number,
+  bytesPerSample: number,
+  volumeCount: number,
+  budgetBytes: number,
+  maximumSize: number,
+): number | undefined {
+  if (manifest.grid.heights.length > maximumSize) return undefined;
+  for (let l = level; l >= 0; l--) {
+    const meta = manifest.tiles.levels[l];
+    const fitsSize = meta.longitude.count <= maximumSize && meta.latitude.count <= maximumSize;
+    if (fitsSize && levelVolumeBytes(manifest, l, bytesPerSample) * volumeCount <= budgetBytes) return l;
+  }
+  return undefined;
+}
+
+/** Writes into `range` the first and last cells of an axis overlapping [from, to] degrees; false when none does. */
+function axisRange(axis: GridAxis, from: number, to: number, range: Int32Array): boolean {
+  const edge = axis.start - axis.step / 2;
+  if (to < edge || from > edge + axis.count * axis.step) return false;
+  range[0] = Math.max(0, Math.floor((from - edge) / axis.step));
+  range[1] = Math.min(axis.count - 1, Math.floor((to - edge) / axis.step));
+  return range[0] <= range[1];
+}
+
+const scratchColumns = new Int32Array(2);
+const scratchRows = new Int32Array(2);
+
+function markColumns(level: LevelMeta, maxColumns: number, from: number, to: number, mask: Uint8Array): void {
+  if (!axisRange(level.longitude, from, to, scratchColumns)) return;
+  const x0 = Math.floor(scratchColumns[0] / maxColumns);
+  const x1 = Math.floor(scratchColumns[1] / maxColumns);
+  const y0 = Math.floor(scratchRows[0] / maxColumns);
+  const y1 = Math.floor(scratchRows[1] / maxColumns);
+  for (let y = y0; y <= y1; y++) {
+    for (let x = x0; x <= x1; x++) mask[y * level.tilesX + x] = 1;
+  }
+}
+
+/**
+ * Allocation-free {@link tilesInRectangle}: sets `mask[y · tilesX + x] = 1` for
+ * every tile the rectangle touches (clearing the rest) and returns how many.
+ *
+ * @param mask - At least tilesX · tilesY entries.
+ */
+export function tilesInRectangleInto(
+  level: LevelMeta,
+  maxColumns: number,
+  west: number,
+  south: number,
+  east: number,
+  north: number,
+  mask: Uint8Array,
+): number {
+  mask.fill(0, 0, level.tilesX * level.tilesY);
+  if (!axisRange(level.latitude, Math.min(south, north), Math.max(south, north), scratchRows)) return 0;
+  const axis = level.longitude;
+  const edge = axis.start - axis.step / 2;
+  let width = east - west;
+  if (width < 0) width += 360;
+  if (width >= 360) {
+    markColumns(level, maxColumns, edge, edge + axis.count * axis.step, mask);
+  } else {
+    // Shift into the level's frame (its longitudes may run past 180); the second
+    // interval catches a rectangle that wraps past the frame's east end.
+    const from = edge + ((((west - edge) % 360) + 360) % 360);
+    markColumns(level, maxColumns, from, from + width, mask);
+    markColumns(level, maxColumns, from - 360, from - 360 + width, mask);
+  }
+  let count = 0;
+  for (let i = 0; i < level.tilesX * level.tilesY; i++) count += mask[i];
+  return count;
+}
+
+/**
+ * The tiles of a level a longitude/latitude rectangle touches.
+ *
+ * @param level - The pyramid level.
+ * @param maxColumns - Columns per full tile (`manifest.tiles.maxColumns`).
+ * @param west - Degrees; east < west means the rectangle crosses the antimeridian. Any multiple of 360 is understood.
+ * @param south - Degrees.
+ * @param east - Degrees.
+ * @param north - Degrees.
+ * @returns Tile columns and rows (y = 0 southmost), row by row. Performance: O(tilesX · tilesY), allocates;
+ *   per frame, use {@link tilesInRectangleInto}.
+ */
+export function tilesInRectangle(
+  level: LevelMeta,
+  maxColumns: number,
+  west: number,
+  south: number,
+  east: number,
+  north: number,
+): { x: number; y: number }[] {
+  const mask = new Uint8Array(level.tilesX * level.tilesY);
+  tilesInRectangleInto(level, maxColumns, west, south, east, north, mask);
+  const tiles: { x: number; y: number }[] = [];
+  mask.forEach((marked, i) => {
+    if (marked) tiles.push({ x: i % level.tilesX, y: Math.floor(i / level.tilesX) });
+  });
+  return tiles;
+}

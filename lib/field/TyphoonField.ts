@@ -1,0 +1,414 @@
+import { DeveloperError, Event, RuntimeError } from "cesium";
+import { ContextLimits, type Context } from "../cesium/private";
+import { assertWebGL2 } from "../cesium/webgl2";
+import { DataUsageError, TileDataError } from "../data/errors";
+import type { FetchLike } from "../data/loader";
+import { fitLevelToBudget, selectLevel, tilesInRectangleInto } from "../data/lod";
+import { parseManifest } from "../data/manifest";
+import type { Grid, Manifest } from "../data/manifestTypes";
+import { blendTimes } from "../data/sampler";
+import { bracketTimeInto, timesToMs, type TimeBracket, type TimeMode } from "../data/timeline";
+import { resolveAbsoluteUrl } from "../data/tileUrl";
+import {
+  FIELD_DEFAULTS,
+  type FieldVariable,
+  type TyphoonFieldError,
+  type TyphoonFieldOptions,
+  type VolumeBounds,
+  type VolumeTextures,
+} from "./fieldTypes";
+import { toTimeMs, type FieldTime } from "./fieldTime";
+import { loadLevelVolume, loadTilesNear } from "./fieldLoads";
+import { TextureStore, type LevelTexture } from "./TextureStore";
+import { TileStore, type TileFailure } from "./TileStore";
+import { metresPerPixelOf, viewRectangleDegreesOf, type FieldView } from "./viewMetrics";
+import { chooseTextureFormat, type TextureFormat } from "./volumeTexture";
+
+/** The pair of level textures a variable shows now, kept until a newer pair is complete. */
+interface ShownPair {
+  entry0: LevelTexture | undefined;
+  entry1: LevelTexture | undefined;
+  result: VolumeTextures | undefined;
+}
+
+const scratchBracket: TimeBracket = { index0: 0, index1: 0, weight: 0 };
+const scratchView = new Float64Array(4);
+
+/**
+ * A typhoon tile set in the browser: its manifest, its decoded tiles on the
+ * CPU and its 3D textures on the GPU, shared by the volume and particle
+ * primitives so each tile is fetched and uploaded once.
+ *
+ * @example
+ * const field = await TyphoonField.fromUrl("tiles/manifest.json");
+ * await field.prepareSample("u", viewer.clock.currentTime);
+ * const uMps = field.sample("u", 120.5, 21.0, 1500, viewer.clock.currentTime);
+ */
+export class TyphoonField {
+  /** The finest level's grid. */
+  readonly grid: Grid;
+  /** ISO-8601 UTC times of the steps. */
+  readonly times: readonly string[];
+  /** The steps' times, ms since 1970 UTC. */
+  readonly timesMs: Float64Array;
+  /** Variables by name. */
+  readonly variables: Readonly<Record<string, FieldVariable>>;
+  /** Raised once per tile that failed every retry; rendering goes on with the last good data. */
+  readonly errorEvent = new Event<(error: TyphoonFieldError) => void>();
+  /** The validated manifest. */
+  readonly manifest: Manifest;
+
+  private readonly options: Required<Omit<TyphoonFieldOptions, "fetch">>;
+  private readonly tiles: TileStore;
+  private readonly textures: TextureStore;
+  private readonly variableIndex = new Map<string, number>();
+  private readonly formats: (TextureFormat | undefined)[];
+  private readonly shown: ShownPair[];
+  private readonly needed: Uint8Array[];
+  private readonly bounds: VolumeBounds[];
+  private destroyed = false;
+
+  private constructor(manifest: Manifest, manifestUrl: string, fetch: FetchLike, options: TyphoonFieldOptions) {
+    this.manifest = manifest;
+    this.grid = manifest.grid;
+    this.times = manifest.times;
+    this.timesMs = timesToMs(manifest.times);
+    this.options = {
+      gpuMemoryBudgetBytes: options.gpuMemoryBudgetBytes ?? FIELD_DEFAULTS.gpuMemoryBudgetBytes,
+      cpuMemoryBudgetBytes: options.cpuMemoryBudgetBytes ?? FIELD_DEFAULTS.cpuMemoryBudgetBytes,
+      timeMode: options.timeMode ?? FIELD_DEFAULTS.timeMode,
+      allowCrossOriginTiles: options.allowCrossOriginTiles ?? FIELD_DEFAULTS.allowCrossOriginTiles,
+      maximumScreenSpaceError: options.maximumScreenSpaceError ?? FIELD_DEFAULTS.maximumScreenSpaceError,
+      preferFloatTextures: options.preferFloatTextures ?? FIELD_DEFAULTS.preferFloatTextures,
+    };
+    const variables: Record<string, FieldVariable> = {};
+    for (const [name, v] of Object.entries(manifest.variables)) {
+      variables[name] = {
+        units: v.units,
+        role: v.role,
+        longName: v.longName,
+        min: v.min,
+        max: v.max,
+        bits: v.bits,
+        maxError: v.maxError,
+      };
+    }
+    this.variables = variables;
+    this.tiles = new TileStore(manifest, manifestUrl, {
+      fetch,
+      cpuMemoryBudgetBytes: this.options.cpuMemoryBudgetBytes,
+      onFailure: (failure) => this.raiseError(failure),
+    });
+    this.textures = new TextureStore(this.tiles, this.options.gpuMemoryBudgetBytes);
+    this.tiles.variableNames.forEach((name, i) => this.variableIndex.set(name, i));
+    this.formats = this.tiles.variableNames.map(() => undefined);
+    this.shown = this.tiles.variableNames.map(() => ({ entry0: undefined, entry1: undefined, result: undefined }));
+    this.needed = manifest.tiles.levels.map((level) => new Uint8Array(level.tilesX * level.tilesY));
+    const heights = manifest.grid.heights;
+    this.bounds = manifest.tiles.levels.map((level) => ({
+      west: level.longitude.start - level.longitude.step / 2,
+      south: level.latitude.start - level.latitude.step / 2,
+      east: level.longitude.start + (level.longitude.count - 0.5) * level.longitude.step,
+      north: level.latitude.start + (level.latitude.count - 0.5) * level.latitude.step,
+      minimumHeightM: heights[0],
+      maximumHeightM: heights[heights.length - 1],
+    }));
+  }
+
+  /**
+   * Fetches and validates a tile set's manifest. Tiles load later, on demand.
+   *
+   * @param url - The manifest's URL, absolute or relative to the page.
+   * @param options - See {@link TyphoonFieldOptions} for each default.
+   * @throws RuntimeError naming the URL when the manifest cannot be fetched or breaks the tile-format contract
+   *   (malformed JSON, a wrong format or version, an absurd size, tile URLs outside the manifest's folder).
+   * @throws DeveloperError for a bad `url` or option.
+   */
+  static async fromUrl(url: string, options: TyphoonFieldOptions = {}): Promise<TyphoonField> {
+    const fetch = options.fetch ?? (globalThis.fetch as FetchLike | undefined);
+    if (typeof fetch !== "function") {
+      throw new DeveloperError(
+        `TyphoonField.fromUrl: options.fetch must be a function (there is no global fetch), got ${typeof fetch}.`,
+      );
+    }
+    checkOptions(options);
+    try {
+      const manifestUrl = resolveAbsoluteUrl(url, "TyphoonField.fromUrl: url").href;
+      let response;
+      try {
+        response = await fetch(manifestUrl, { signal: new AbortController().signal });
+      } catch (error) {
+        throw new TileDataError(
+          `${manifestUrl}: the manifest could not be fetched (${(error as Error).message}).`,
+          manifestUrl,
+        );
+      }
+      if (!response.ok)
+        throw new TileDataError(`${manifestUrl}: HTTP ${response.status} ${response.statusText}.`, manifestUrl);
+      const text = new TextDecoder().decode(await response.arrayBuffer());
+      const manifest = parseManifest(text, manifestUrl, { allowCrossOriginTiles: options.allowCrossOriginTiles });
+      return new TyphoonField(manifest, manifestUrl, fetch, options);
+    } catch (error) {
+      throw toCesiumError(error);
+    }
+  }
+
+  /**
+   * One variable's whole level at one time step, assembled from its tiles.
+   *
+   * @param level - Pyramid level; default the finest (the grid).
+   * @returns longitude.count · latitude.count · nz values, index = i + nx·(j + ny·k); NaN where missing.
+   * @throws RuntimeError naming the tile when one fails every retry; DeveloperError for a bad argument.
+   * Performance: O(level size); allocates the volume (the tiles stay in the CPU cache).
+   */
+  async loadVolume(variable: string, timeIndex: number, level?: number): Promise<Float32Array> {
+    const v = this.indexOf(variable, "loadVolume");
+    this.checkTimeIndex(timeIndex, "loadVolume");
+    const l = this.checkLevel(level, "loadVolume");
+    return loadLevelVolume(this.tiles, v, timeIndex, l);
+  }
+
+  /**
+   * Loads what {@link sample} needs for `variable` at `time`: the tiles of both bracketing steps at `level`
+   * (default the finest), all of them or only those around `longitude`/`latitude` (degrees) when given.
+   *
+   * @throws RuntimeError naming the tile when one fails every retry.
+   */
+  async prepareSample(
+    variable: string,
+    time: FieldTime,
+    options: { level?: number; longitude?: number; latitude?: number } = {},
+  ): Promise<void> {
+    const v = this.indexOf(variable, "prepareSample");
+    const l = this.checkLevel(options.level, "prepareSample");
+    const bracket: TimeBracket = { index0: 0, index1: 0, weight: 0 };
+    if (!bracketTimeInto(this.timesMs, toTimeMs(time, "prepareSample: time"), this.options.timeMode, bracket)) return;
+    const timeIndices = bracket.index1 === bracket.index0 ? [bracket.index0] : [bracket.index0, bracket.index1];
+    await loadTilesNear(this.tiles, v, timeIndices, l, options.longitude, options.latitude);
+  }
+
+  /**
+   * A variable's value at a point and time, from tiles already on the CPU (see {@link prepareSample}),
+   * trilinear in space (the finest level that has the data) and linear in time.
+   *
+   * @param longitude - Degrees. @param latitude - Degrees. @param heightM - Metres above the ellipsoid.
+   * @returns The value in the variable's units, or undefined outside the data, next to missing cells, or not loaded.
+   * Performance: O(levels · log nz), no allocation.
+   */
+  sample(variable: string, longitude: number, latitude: number, heightM: number, time: FieldTime): number | undefined {
+    const v = this.indexOf(variable, "sample");
+    if (!bracketTimeInto(this.timesMs, toTimeMs(time, "sample: time"), this.options.timeMode, scratchBracket))
+      return undefined;
+    const { index0, index1, weight } = scratchBracket;
+    for (let l = this.manifest.tiles.levels.length - 1; l >= 0; l--) {
+      const v0 = weight === 1 ? undefined : this.tiles.sampleLevel(v, index0, l, longitude, latitude, heightM);
+      const v1 = weight === 0 ? undefined : this.tiles.sampleLevel(v, index1, l, longitude, latitude, heightM);
+      const value = blendTimes(v0, v1, weight);
+      if (value !== undefined) return value;
+    }
+    return undefined;
+  }
+
+  /**
+   * The textures to draw `variable` at `time` in this view. Starts loading the level and tiles the view needs
+   * (screen-space error within the GPU budget) and prefetches the next time step.
+   *
+   * @param frameState - Cesium's frame state, or any `{ context, camera? }`; without a camera the finest level
+   *   that fits the budget and all its tiles are used.
+   * @returns undefined until a first complete pair is on the GPU (or when `timeMode` "hide" hides `time`); then the
+   *   newest complete pair, keeping the last one while a newer one streams in. The object is reused per variable:
+   *   read it before the next call. Performance: no allocation once the textures exist; uploads arriving tiles.
+   */
+  getVolumeTextures(
+    frameState: FieldView & { readonly context: Context },
+    variable: string,
+    time: FieldTime,
+  ): VolumeTextures | undefined {
+    this.checkNotDestroyed("getVolumeTextures");
+    const v = this.indexOf(variable, "getVolumeTextures");
+    const context = frameState.context;
+    assertWebGL2(context, "TyphoonField.getVolumeTextures");
+    const timeMs = toTimeMs(time, "getVolumeTextures: time");
+    if (!bracketTimeInto(this.timesMs, timeMs, this.options.timeMode, scratchBracket)) return undefined;
+    const format = (this.formats[v] ??= chooseTextureFormat(
+      context,
+      this.manifest.variables[variable],
+      this.options.preferFloatTextures,
+    ));
+    const level = this.viewLevel(frameState, format);
+    const needed = this.markNeededTiles(frameState, level);
+    const { index0, index1 } = scratchBracket;
+    const entry0 = this.textures.update(context, format, v, index0, level, needed);
+    const entry1 = index1 === index0 ? entry0 : this.textures.update(context, format, v, index1, level, needed);
+    if (index1 + 1 < this.times.length) this.prefetch(v, index1 + 1, level, needed);
+    const shown = this.shown[v];
+    if (entry0 !== undefined && entry1 !== undefined && (entry0 !== shown.entry0 || entry1 !== shown.entry1)) {
+      this.show(v, shown, entry0, entry1, index0, index1, level, format);
+    }
+    const result = shown.result;
+    if (result === undefined) return undefined;
+    const t0 = this.timesMs[result.timeIndex0];
+    const t1 = this.timesMs[result.timeIndex1];
+    result.weight = t1 === t0 ? 0 : Math.min(1, Math.max(0, (timeMs - t0) / (t1 - t0)));
+    return result;
+  }
+
+  /** True after {@link destroy}. */
+  isDestroyed(): boolean {
+    return this.destroyed;
+  }
+
+  /** Destroys every texture, drops every cached tile and stops every load. Returns undefined. */
+  destroy(): undefined {
+    if (this.destroyed) return undefined;
+    this.destroyed = true;
+    this.textures.destroy();
+    this.tiles.destroy();
+    return undefined;
+  }
+
+  /** The level the view's screen-space error asks for, made coarser until the resident textures fit the budget. */
+  private viewLevel(view: FieldView, format: TextureFormat): number {
+    const finest = this.manifest.tiles.levels.length - 1;
+    const metresPerPixel = metresPerPixelOf(view, this.grid.heights[this.grid.heights.length - 1]);
+    const wanted =
+      metresPerPixel === undefined
+        ? finest
+        : selectLevel(this.manifest, metresPerPixel, this.options.maximumScreenSpaceError);
+    const level = fitLevelToBudget(
+      this.manifest,
+      wanted,
+      format.bytesPerSample,
+      FIELD_DEFAULTS.residentVolumeCount,
+      this.options.gpuMemoryBudgetBytes,
+      ContextLimits.maximum3DTextureSize,
+    );
+    if (level === undefined) {
+      throw new RuntimeError(
+        `TyphoonField: even level 0 of this tile set does not fit gpuMemoryBudgetBytes (${this.options.gpuMemoryBudgetBytes}) ` +
+          `× ${FIELD_DEFAULTS.residentVolumeCount} volumes or the maximum 3D texture size (${ContextLimits.maximum3DTextureSize}).`,
+      );
+    }
+    return level;
+  }
+
+  private markNeededTiles(view: FieldView, level: number): Uint8Array {
+    const needed = this.needed[level];
+    const meta = this.manifest.tiles.levels[level];
+    const known = viewRectangleDegreesOf(view, scratchView);
+    const count = known
+      ? tilesInRectangleInto(
+          meta,
+          this.manifest.tiles.maxColumns,
+          scratchView[0],
+          scratchView[1],
+          scratchView[2],
+          scratchView[3],
+          needed,
+        )
+      : 0;
+    // With the volume off screen (or no camera) keep every tile wanted, so a pair still completes.
+    if (count === 0) needed.fill(1);
+    return needed;
+  }
+
+  private prefetch(variable: number, timeIndex: number, level: number, needed: Uint8Array): void {
+    for (let i = 0; i < needed.length; i++) {
+      if (needed[i] === 1) this.tiles.request(variable, timeIndex, level, i);
+    }
+  }
+
+  private show(
+    v: number,
+    shown: ShownPair,
+    entry0: LevelTexture,
+    entry1: LevelTexture,
+    index0: number,
+    index1: number,
+    level: number,
+    format: TextureFormat,
+  ): void {
+    if (shown.result !== undefined) {
+      this.textures.setPinned(v, shown.result.timeIndex0, shown.result.level, false);
+      this.textures.setPinned(v, shown.result.timeIndex1, shown.result.level, false);
+    }
+    this.textures.setPinned(v, index0, level, true);
+    this.textures.setPinned(v, index1, level, true);
+    shown.entry0 = entry0;
+    shown.entry1 = entry1;
+    const result = shown.result ?? ({} as VolumeTextures);
+    result.texture0 = entry0.texture;
+    result.texture1 = entry1.texture;
+    result.timeIndex0 = index0;
+    result.timeIndex1 = index1;
+    result.level = level;
+    result.linear = format.linear;
+    result.bounds = this.bounds[level];
+    shown.result = result;
+  }
+
+  private raiseError(failure: TileFailure): void {
+    const error: TyphoonFieldError = { ...failure, message: `Tile ${failure.url} failed to load: ${failure.message}` };
+    try {
+      this.errorEvent.raiseEvent(error);
+    } catch (listenerError) {
+      // A throwing listener must not turn a reported tile failure into an unhandled rejection.
+      console.error(listenerError);
+    }
+  }
+
+  private indexOf(variable: string, who: string): number {
+    this.checkNotDestroyed(who);
+    const index = this.variableIndex.get(variable);
+    if (index === undefined) {
+      throw new DeveloperError(
+        `TyphoonField.${who}: variable must be one of ${this.tiles.variableNames.map((n) => `"${n}"`).join(", ")}, got ${JSON.stringify(variable)}.`,
+      );
+    }
+    return index;
+  }
+
+  private checkTimeIndex(timeIndex: number, who: string): void {
+    if (!Number.isInteger(timeIndex) || timeIndex < 0 || timeIndex >= this.times.length) {
+      throw new DeveloperError(
+        `TyphoonField.${who}: timeIndex must be an integer in [0, ${this.times.length - 1}], got ${timeIndex}.`,
+      );
+    }
+  }
+
+  private checkLevel(level: number | undefined, who: string): number {
+    const last = this.manifest.tiles.levels.length - 1;
+    if (level === undefined) return last;
+    if (!Number.isInteger(level) || level < 0 || level > last) {
+      throw new DeveloperError(`TyphoonField.${who}: level must be an integer in [0, ${last}], got ${level}.`);
+    }
+    return level;
+  }
+
+  private checkNotDestroyed(who: string): void {
+    if (this.destroyed) throw new DeveloperError(`TyphoonField.${who}: this field was destroyed.`);
+  }
+}
+
+/** Checks the numeric and enumerated options before any fetch. */
+function checkOptions(options: TyphoonFieldOptions): void {
+  for (const key of ["gpuMemoryBudgetBytes", "cpuMemoryBudgetBytes", "maximumScreenSpaceError"] as const) {
+    const value = options[key];
+    if (value !== undefined && !(typeof value === "number" && value > 0)) {
+      throw new DeveloperError(`TyphoonField.fromUrl: options.${key} must be a number > 0, got ${String(value)}.`);
+    }
+  }
+  const modes: readonly TimeMode[] = ["clamp", "hide"];
+  if (options.timeMode !== undefined && !modes.includes(options.timeMode)) {
+    throw new DeveloperError(
+      `TyphoonField.fromUrl: options.timeMode must be "clamp" or "hide", got ${JSON.stringify(options.timeMode)}.`,
+    );
+  }
+}
+
+/** Data-layer errors become Cesium's: bad data → RuntimeError, bad arguments → DeveloperError. */
+export function toCesiumError(error: unknown): unknown {
+  if (error instanceof TileDataError) return new RuntimeError(error.message);
+  if (error instanceof DataUsageError) return new DeveloperError(error.message);
+  return error;
+}

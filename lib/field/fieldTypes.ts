@@ -1,0 +1,95 @@
+import type { Texture3D } from "../cesium/private";
+import type { FetchLike } from "../data/loader";
+import type { VariableRole } from "../data/manifestTypes";
+import type { TimeMode } from "../data/timeline";
+
+/** Options of `TyphoonField.fromUrl`. */
+export interface TyphoonFieldOptions {
+  /** Fetches the manifest and tiles. Default: the page's `fetch`. */
+  readonly fetch?: FetchLike;
+  /** GPU bytes the field's 3D textures may take; levels that do not fit are replaced by coarser ones. Default 256 MiB. */
+  readonly gpuMemoryBudgetBytes?: number;
+  /** CPU bytes of decoded tiles kept for uploads and `sample`. Default 256 MiB. */
+  readonly cpuMemoryBudgetBytes?: number;
+  /** Times outside the tile set: "clamp" shows the first / last step, "hide" shows nothing. Default "clamp". */
+  readonly timeMode?: TimeMode;
+  /** Accept tile URLs outside the manifest's folder or origin. Default false. */
+  readonly allowCrossOriginTiles?: boolean;
+  /** Largest cell size on screen before a finer level is used, pixels (as in 3D Tiles). Default 16. */
+  readonly maximumScreenSpaceError?: number;
+  /** Store values as R32F where the GPU filters FLOAT textures (OES_texture_float_linear), else R16F. Default false. */
+  readonly preferFloatTextures?: boolean;
+}
+
+/** The defaults of {@link TyphoonFieldOptions}. */
+export const FIELD_DEFAULTS = {
+  /** 256 MiB. */
+  gpuMemoryBudgetBytes: 256 * 1024 * 1024,
+  /** 256 MiB. */
+  cpuMemoryBudgetBytes: 256 * 1024 * 1024,
+  timeMode: "clamp" as TimeMode,
+  allowCrossOriginTiles: false,
+  /** Pixels. */
+  maximumScreenSpaceError: 16,
+  preferFloatTextures: false,
+  /**
+   * Whole-level textures the budget must hold at once: the pair on screen and
+   * the next pair streaming in behind it.
+   */
+  residentVolumeCount: 4,
+} as const;
+
+/** A variable as the field exposes it. */
+export interface FieldVariable {
+  readonly units: string;
+  readonly role: VariableRole;
+  readonly longName: string;
+  /** Minimum over all valid source values, in `units`. */
+  readonly min: number;
+  /** Maximum over all valid source values, in `units`. */
+  readonly max: number;
+  /** PNG bit depth of its tiles. */
+  readonly bits: 8 | 16;
+  /** Worst-case quantization error, in `units`. */
+  readonly maxError: number;
+}
+
+/** Where a level texture lies: outer cell edges in degrees, heights of the lowest and highest levels in metres. */
+export interface VolumeBounds {
+  readonly west: number;
+  readonly south: number;
+  /** May exceed 180 for a domain across the antimeridian. */
+  readonly east: number;
+  readonly north: number;
+  readonly minimumHeightM: number;
+  readonly maximumHeightM: number;
+}
+
+/** Two time steps of one variable on the GPU, to blend as value = texel0 + (texel1 − texel0) · weight. */
+export interface VolumeTextures {
+  /** Earlier step, R16F or R32F; NaN texels are missing data (or tiles not loaded). */
+  texture0: Texture3D;
+  /** Later step (the same texture as texture0 at the ends of the time range). */
+  texture1: Texture3D;
+  /** In [0, 1]. */
+  weight: number;
+  timeIndex0: number;
+  timeIndex1: number;
+  /** Pyramid level of both textures. */
+  level: number;
+  /** False when the textures are R32F that the GPU samples NEAREST. */
+  linear: boolean;
+  bounds: VolumeBounds;
+}
+
+/** What `errorEvent` reports: a tile that failed every retry. The field keeps showing the last good data. */
+export interface TyphoonFieldError {
+  readonly message: string;
+  readonly url: string;
+  readonly variable: string;
+  readonly timeIndex: number;
+  readonly level: number;
+  readonly x: number;
+  readonly y: number;
+  readonly attempts: number;
+}

@@ -1,0 +1,41 @@
+import { Math as CesiumMath, Rectangle, type Camera } from "cesium";
+
+/** The view, as far as level and tile selection need it. */
+export interface FieldView {
+  readonly camera?: Camera;
+  readonly context: { readonly drawingBufferHeight: number; readonly drawingBufferWidth: number };
+}
+
+/**
+ * Ground size of one pixel at the top of the volume, metres: the camera's
+ * distance to that height times the pixel's angular size. Undefined without a camera.
+ *
+ * Performance: no allocation.
+ */
+export function metresPerPixelOf(view: FieldView, topHeightM: number): number | undefined {
+  const camera = view.camera;
+  if (camera === undefined) return undefined;
+  const frustum = camera.frustum as { fovy?: number; width?: number };
+  if (frustum.fovy !== undefined) {
+    const distanceM = Math.max(1, Math.abs(camera.positionCartographic.height - topHeightM));
+    return (2 * distanceM * Math.tan(frustum.fovy / 2)) / Math.max(1, view.context.drawingBufferHeight);
+  }
+  if (frustum.width !== undefined) return frustum.width / Math.max(1, view.context.drawingBufferWidth);
+  return undefined;
+}
+
+const scratchRectangle = new Rectangle();
+
+/**
+ * The part of the globe the camera sees, degrees, written into `result` as [west, south, east, north];
+ * false when it is unknown (no camera, or the sky fills the view's corners too little to say).
+ */
+export function viewRectangleDegreesOf(view: FieldView, result: Float64Array): boolean {
+  const rectangle = view.camera?.computeViewRectangle(undefined, scratchRectangle);
+  if (rectangle === undefined) return false;
+  result[0] = CesiumMath.toDegrees(rectangle.west);
+  result[1] = CesiumMath.toDegrees(rectangle.south);
+  result[2] = CesiumMath.toDegrees(rectangle.east);
+  result[3] = CesiumMath.toDegrees(rectangle.north);
+  return true;
+}

@@ -1,0 +1,108 @@
+import {
+  fitLevelToBudget,
+  levelVolumeBytes,
+  METRES_PER_DEGREE,
+  selectLevel,
+  tilesInRectangle,
+} from "../../../../lib/data/lod";
+import { parseManifest } from "../../../../lib/data/manifest";
+import type { LevelMeta } from "../../../../lib/data/manifestTypes";
+import { goodManifest } from "../support/tileSet";
+
+// A global 0.25° grid: four levels, level 0 = 180 × 91 columns in one tile.
+function globalManifest() {
+  const m = goodManifest() as Record<string, any>; // eslint-disable-line @typescript-eslint/no-explicit-any
+  m.grid.longitude = { start: 0, step: 0.25, count: 1440 };
+  m.grid.latitude = { start: -90, step: 0.25, count: 721 };
+  m.tiles.levels = [8, 4, 2, 1].map((f) => {
+    const lon = { start: ((f - 1) * 0.25) / 2, step: f * 0.25, count: Math.ceil(1440 / f) };
+    const lat = { start: -90 + ((f - 1) * 0.25) / 2, step: f * 0.25, count: Math.ceil(721 / f) };
+    return {
+      factor: f,
+      longitude: lon,
+      latitude: lat,
+      tilesX: Math.ceil(lon.count / 256),
+      tilesY: Math.ceil(lat.count / 256),
+    };
+  });
+  return parseManifest(JSON.stringify(m), "https://example.test/manifest.json");
+}
+
+describe("selectLevel", () => {
+  const manifest = globalManifest();
+  // Global grid: mid-latitude 0, so the level-l cell is 2^(3-l) · 0.25° of latitude.
+  const cellM = (l: number) => 2 ** (3 - l) * 0.25 * METRES_PER_DEGREE;
+
+  test("picks the coarsest level whose cell on screen is within the SSE", () => {
+    expect(selectLevel(manifest, cellM(0) / 16, 16)).toBe(0);
+    expect(selectLevel(manifest, cellM(0) / 16 - 1, 16)).toBe(1);
+    expect(selectLevel(manifest, cellM(2) / 16, 16)).toBe(2);
+  });
+
+  test("gives the finest level when none is fine enough", () => {
+    expect(selectLevel(manifest, 1, 16)).toBe(3);
+  });
+
+  test("refuses a non-positive metresPerPixel", () => {
+    expect(() => selectLevel(manifest, 0, 16)).toThrow("selectLevel: metresPerPixel must be a number > 0, got 0.");
+  });
+});
+
+describe("fitLevelToBudget", () => {
+  const manifest = globalManifest();
+  test("goes coarser until the volumes fit the budget and the texture size", () => {
+    const finestBytes = levelVolumeBytes(manifest, 3, 2);
+    expect(finestBytes).toBe(1440 * 721 * 3 * 2);
+    expect(fitLevelToBudget(manifest, 3, 2, 4, 4 * finestBytes, 2048)).toBe(3);
+    expect(fitLevelToBudget(manifest, 3, 2, 4, 4 * finestBytes - 1, 2048)).toBe(2);
+    expect(fitLevelToBudget(manifest, 3, 2, 4, 1e12, 1024)).toBe(2);
+    expect(fitLevelToBudget(manifest, 3, 2, 4, 10, 2048)).toBeUndefined();
+  });
+});
+
+describe("tilesInRectangle", () => {
+  // 600 × 300 columns of 0.5° from 170.25: three by two tiles of 256 columns, crossing the antimeridian (170 … 470).
+  const level: LevelMeta = {
+    longitude: { start: 170.25, step: 0.5, count: 600 },
+    latitude: { start: -59.75, step: 0.5, count: 300 },
+    tilesX: 3,
+    tilesY: 2,
+    factor: 1,
+  };
+  const xs = (tiles: { x: number; y: number }[]) => [...new Set(tiles.map((t) => t.x))];
+
+  test("finds the tiles of a rectangle inside the domain", () => {
+    // Columns 0 … 255 span 170 … 298; rows 0 … 255 span -60 … 68.
+    expect(tilesInRectangle(level, 256, 175, 0, 180, 10)).toEqual([{ x: 0, y: 0 }]);
+    expect(tilesInRectangle(level, 256, 290, 60, 310, 80)).toEqual([
+      { x: 0, y: 0 },
+      { x: 1, y: 0 },
+      { x: 0, y: 1 },
+      { x: 1, y: 1 },
+    ]);
+  });
+
+  test("understands a rectangle given in -180 … 180 across the antimeridian", () => {
+    // West 175, east -170 = 190 in the domain's frame: still tile column 0 only.
+    expect(xs(tilesInRectangle(level, 256, 175, 0, -170, 10))).toEqual([0]);
+    // -60 … -50 is 300 … 310: column 1.
+    expect(xs(tilesInRectangle(level, 256, -60, 0, -50, 10))).toEqual([1]);
+  });
+
+  test("finds nothing outside the domain and everything for a whole-globe rectangle", () => {
+    expect(tilesInRectangle(level, 256, 120, 0, 160, 10)).toEqual([]);
+    expect(tilesInRectangle(level, 256, 175, -80, 180, -70)).toEqual([]);
+    expect(tilesInRectangle(level, 256, -180, -90, 180, 90)).toHaveLength(6);
+  });
+
+  test("on a global grid, a rectangle across the grid's seam touches both ends", () => {
+    const global: LevelMeta = {
+      longitude: { start: 0.125, step: 0.25, count: 1440 },
+      latitude: { start: -89.875, step: 0.25, count: 720 },
+      tilesX: 6,
+      tilesY: 3,
+      factor: 1,
+    };
+    expect(xs(tilesInRectangle(global, 256, 350, 0, 10, 5)).sort()).toEqual([0, 5]);
+  });
+});
