@@ -2,6 +2,7 @@
 // `npm start`: builds the library, makes sure the sample data exist, serves
 // the examples on localhost and prints the URL.
 import { spawnSync } from "node:child_process";
+import { ensureSample } from "./sample.js";
 import { startServer } from "./server.js";
 
 /**
@@ -19,6 +20,9 @@ function step(label, command, args) {
 }
 
 step("building the library (dist/)", process.execPath, ["node_modules/rollup/dist/bin/rollup", "-c", "--silent"]);
+
+console.log("start: the sample typhoon and its tiles (examples/data/)");
+await ensureSample();
 
 const port = Number(process.env.PORT ?? 8080);
 const server = await startServer({ port, quiet: false });

@@ -125,7 +125,10 @@ export class TyphoonField {
    * @throws DeveloperError for a bad `url` or option.
    */
   static async fromUrl(url: string, options: TyphoonFieldOptions = {}): Promise<TyphoonField> {
-    const fetch = options.fetch ?? (globalThis.fetch as FetchLike | undefined);
+    // The global fetch must keep `window` as its receiver: stored unbound on an object, browsers throw "Illegal invocation".
+    const fetch =
+      options.fetch ??
+      (typeof globalThis.fetch === "function" ? (globalThis.fetch.bind(globalThis) as FetchLike) : undefined);
     if (typeof fetch !== "function") {
       throw new DeveloperError(
         `TyphoonField.fromUrl: options.fetch must be a function (there is no global fetch), got ${typeof fetch}.`,

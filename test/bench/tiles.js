@@ -1,6 +1,6 @@
 // @ts-check
 // npm run bench:tiles — input throughput and peak memory of `typhoon-tiles build`
-// on synthetic Hato files of about 100 MB and 2 GB, NetCDF3 and NetCDF4.
+// on synthetic Hato files of a few hundred MB (regional) and a few GB (global), NetCDF3 and NetCDF4.
 // Writes docs/bench/tiles.json and docs/bench/tiles.md.
 //
 // Each build runs in its own process (test/bench/measure-build.js) so its peak
@@ -27,7 +27,7 @@ const LEVELS = "1000,975,950,925,900,850,800,700,600,500,400,300,250,200";
  */
 const CASES = [
   {
-    name: "hato-100MB",
+    name: "regional",
     args: [
       "--bbox",
       "95,0,145,40",
@@ -47,7 +47,7 @@ const CASES = [
     ? []
     : [
         {
-          name: "global-2GB",
+          name: "global",
           args: [
             "--bbox",
             "-180,-80,179.75,80",

@@ -1,0 +1,135 @@
+// TyphoonField in a real browser: fetches a tile set written by typhoon-tiles,
+// decodes it with the bundled PNG decoder, uploads the bracketing time steps as
+// WebGL2 3D textures, and the texels read back from the GPU equal the tile
+// values (within the tile quantization plus half-float rounding).
+/* global Cesium, CesiumTyphoon */
+import { mkdirSync, rmSync } from "node:fs";
+import path from "node:path";
+import { main } from "../../../data-tools/cli/main.js";
+import { readManifest, readTile } from "../../../data-tools/index.js";
+import { REPO_ROOT, startServer } from "../../../examples/server.js";
+import { launchBrowser, openPage } from "../harness/browser.js";
+
+const WORK = path.join(REPO_ROOT, ".tmp/render-field");
+const TILES = path.join(WORK, "tiles");
+
+/** @type {Awaited<ReturnType<typeof startServer>>} */
+let server;
+/** @type {Awaited<ReturnType<typeof launchBrowser>>} */
+let chromium;
+beforeAll(async () => {
+  rmSync(WORK, { recursive: true, force: true });
+  mkdirSync(WORK, { recursive: true });
+  const nc = path.join(WORK, "hato-small.nc");
+  const synth = ["synth", "--out", nc, "--resolution", "0.5", "--levels", "1000,850,500,200"];
+  expect(
+    await main([...synth, "--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"]),
+  ).toBe(0);
+  expect(await main(["build", nc, "--out", TILES])).toBe(0);
+  server = await startServer();
+  chromium = await launchBrowser();
+});
+afterAll(async () => {
+  await chromium?.close();
+  await server?.close();
+  rmSync(WORK, { recursive: true, force: true });
+});
+
+test("the bracketing time steps reach the GPU as 3D textures holding the tile values, and destroy() frees them", async () => {
+  const manifest = await readManifest(TILES);
+  const finest = manifest.tiles.levels.length - 1;
+  const { values, width, height, depth } = await readTile(TILES, "speed", 2, { level: finest, x: 0, y: 0 });
+  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+    width: 320,
+    height: 240,
+  });
+  await page.waitForFunction("window.sceneRunnerReady === true");
+  const result = await page.evaluate(
+    async (manifestUrl, size) => {
+      const { createOfflineViewer, setView } = await import("/examples/shared/offline-viewer.js");
+      const container = document.getElementById("viewer");
+      container.style.width = "320px";
+      container.style.height = "240px";
+      const viewer = createOfflineViewer(container, { useDefaultRenderLoop: false, animation: false, timeline: false });
+      viewer.clock.currentTime = Cesium.JulianDate.fromIso8601("2017-08-23T04:00:00Z");
+      setView(viewer, { longitude: 117, latitude: 20, height: 6e6 });
+      const field = await CesiumTyphoon.TyphoonField.fromUrl(manifestUrl);
+      const fieldErrors = [];
+      field.errorEvent.addEventListener((error) => fieldErrors.push(error.message));
+      let textures;
+      // A stand-in primitive: the field is driven from update(frameState), as the primitives drive it.
+      viewer.scene.primitives.add({
+        update(frameState) {
+          if (frameState.passes.render) textures = field.getVolumeTextures(frameState, "speed", frameState.time);
+        },
+        isDestroyed: () => false,
+        destroy() {},
+      });
+      for (let frame = 0; frame < 200 && !textures; frame++) {
+        viewer.render();
+        await new Promise((resolve) => setTimeout(resolve, 20));
+      }
+      if (!textures) return { error: `no textures after 200 frames; field errors: ${fieldErrors.join("; ")}` };
+      const gl = viewer.scene.context._gl;
+      const texture1 = textures.texture1;
+      // Read every slice of the later step (06:00, time index 2) back through a framebuffer layer.
+      const framebuffer = gl.createFramebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+      const texels = [];
+      const rgba = new Float32Array(texture1.width * texture1.height * 4);
+      for (let k = 0; k < texture1.depth; k++) {
+        gl.framebufferTextureLayer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, texture1._texture, 0, k);
+        gl.readPixels(0, 0, texture1.width, texture1.height, gl.RGBA, gl.FLOAT, rgba);
+        for (let i = 0; i < texture1.width * texture1.height; i++) texels.push(rgba[4 * i]);
+      }
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.deleteFramebuffer(framebuffer);
+      const webglTexture = texture1._texture;
+      const summary = {
+        weight: textures.weight,
+        timeIndex0: textures.timeIndex0,
+        timeIndex1: textures.timeIndex1,
+        level: textures.level,
+        size: [texture1.width, texture1.height, texture1.depth],
+        expectedSize: size,
+        texels,
+        glError: gl.getError(),
+        sample: field.sample("speed", 117, 20, 1500, viewer.clock.currentTime),
+      };
+      viewer.scene.primitives.removeAll();
+      field.destroy();
+      summary.freed = !gl.isTexture(webglTexture);
+      summary.isDestroyed = field.isDestroyed();
+      viewer.destroy();
+      return summary;
+    },
+    `${server.url}/.tmp/render-field/tiles/manifest.json`,
+    [width, height, depth],
+  );
+  expect(result.error).toBeUndefined();
+  expect(problems).toEqual([]);
+  expect(result.glError).toBe(0);
+  // 04:00 between the 03:00 and 06:00 steps: a third of the way.
+  expect([result.timeIndex0, result.timeIndex1]).toEqual([1, 2]);
+  expect(result.weight).toBeCloseTo(1 / 3, 6);
+  expect(result.level).toBe(finest);
+  expect(result.size).toEqual(result.expectedSize);
+  // R16F keeps 11 significant bits: allow the tile error plus half-float rounding.
+  const tileError = manifest.variables.speed.maxError;
+  let worst = 0;
+  let compared = 0;
+  for (let i = 0; i < values.length; i++) {
+    if (Number.isNaN(values[i])) {
+      expect(Number.isNaN(result.texels[i])).toBe(true);
+      continue;
+    }
+    const allowed = tileError + Math.abs(values[i]) * 2 ** -11;
+    worst = Math.max(worst, Math.abs(result.texels[i] - values[i]) / allowed);
+    compared++;
+  }
+  expect(compared).toBeGreaterThan(1000);
+  expect(worst).toBeLessThanOrEqual(1);
+  expect(typeof result.sample).toBe("number");
+  expect(result.freed).toBe(true);
+  expect(result.isDestroyed).toBe(true);
+});
