@@ -5,26 +5,12 @@
 import { open } from "node:fs/promises";
 import { DataError } from "../errors.js";
 import { HeaderNeedsMoreBytes, TYPE_SIZE_BYTES, parseHeader3 } from "./netcdf3-header.js";
+import { ARRAY_TYPES } from "./array-types.js";
 
 /** First header read; grown by doubling for files with very many variables or attributes. */
 const INITIAL_HEADER_BYTES = 64 * 1024;
 /** Runs of the slab closer than this in the file are fetched by one read, the gap discarded. */
 const MAX_GAP_BYTES = 64 * 1024;
-
-/** @type {Record<string, new (buffer: ArrayBuffer) => import("./types.js").TypedArray>} */
-const ARRAY_TYPES = {
-  byte: Int8Array,
-  char: Uint8Array,
-  ubyte: Uint8Array,
-  short: Int16Array,
-  ushort: Uint16Array,
-  int: Int32Array,
-  uint: Uint32Array,
-  int64: BigInt64Array,
-  uint64: BigUint64Array,
-  float: Float32Array,
-  double: Float64Array,
-};
 
 /**
  * Where a variable's bytes are: a fixed-size variable is one block at `beginByte`; a record

@@ -5,6 +5,7 @@
 import { open } from "node:fs/promises";
 import h5wasm from "h5wasm/node";
 import { DataError } from "../errors.js";
+import { ARRAY_TYPES } from "./array-types.js";
 
 /** Attributes netCDF-C writes to implement its data model on HDF5; not user metadata. */
 const INTERNAL_ATTRIBUTES = new Set([
@@ -25,21 +26,6 @@ const DIMENSION_ONLY_PREFIX = "This is a netCDF dimension but not a netCDF varia
 const H5T_INTEGER = 0;
 const H5T_FLOAT = 1;
 const H5T_STRING = 3;
-
-/** @type {Record<string, new (length: number) => import("./types.js").TypedArray>} */
-const ARRAY_TYPES = {
-  byte: Int8Array,
-  ubyte: Uint8Array,
-  char: Uint8Array,
-  short: Int16Array,
-  ushort: Uint16Array,
-  int: Int32Array,
-  uint: Uint32Array,
-  int64: BigInt64Array,
-  uint64: BigUint64Array,
-  float: Float32Array,
-  double: Float64Array,
-};
 
 /**
  * @param {import("h5wasm").Metadata} metadata
