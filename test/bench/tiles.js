@@ -128,9 +128,9 @@ writeFileSync(
     `Measured by \`npm run bench:tiles\` on ${new Date().toISOString().slice(0, 10)}: ${machine}. One build process per row,`,
     "16-bit tiles of u, v, w (omega converted) and speed derived from u and v; z is read for the level heights. Input MB/s is the NetCDF",
     "file size over the build's wall time; peak RSS is the build process's maximum resident set size.",
-    "Goals: peak RSS that does not grow with the file size (under 400 MB for the 2 GB files), at least 30 MB/s of input on one core.
-The regional input is 95–145° E, 0–40° N at 0.25°, 14 levels, 3-hourly for 4.5 days; the global one 180° W–180° E, 80° S–80° N
-at 0.25°, 14 levels, 6-hourly for 2.75 days (one time step of one variable is 52 MB of float32).",
+    "Goals: peak RSS that does not grow with the file size (under 400 MB for the 2 GB files), at least 30 MB/s of input on one core.",
+    "The regional input is 95–145° E, 0–40° N at 0.25°, 14 levels, 3-hourly for 4.5 days; the global one 180° W–180° E, 80° S–80° N",
+    "at 0.25°, 14 levels, 6-hourly for 2.75 days (one time step of one variable is 52 MB of float32).",
     "",
     "| input | format | input MB | build s | input MB/s | peak RSS MB |",
     "| --- | --- | --- | --- | --- | --- |",
