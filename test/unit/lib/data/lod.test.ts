@@ -7,25 +7,10 @@ import {
 } from "../../../../lib/data/lod";
 import { parseManifest } from "../../../../lib/data/manifest";
 import type { LevelMeta } from "../../../../lib/data/manifestTypes";
-import { goodManifest } from "../support/tileSet";
+import { globalManifestJson } from "../support/tileSet";
 
-// A global 0.25° grid: four levels, level 0 = 180 × 91 columns in one tile.
 function globalManifest() {
-  const m = goodManifest() as Record<string, any>; // eslint-disable-line @typescript-eslint/no-explicit-any
-  m.grid.longitude = { start: 0, step: 0.25, count: 1440 };
-  m.grid.latitude = { start: -90, step: 0.25, count: 721 };
-  m.tiles.levels = [8, 4, 2, 1].map((f) => {
-    const lon = { start: ((f - 1) * 0.25) / 2, step: f * 0.25, count: Math.ceil(1440 / f) };
-    const lat = { start: -90 + ((f - 1) * 0.25) / 2, step: f * 0.25, count: Math.ceil(721 / f) };
-    return {
-      factor: f,
-      longitude: lon,
-      latitude: lat,
-      tilesX: Math.ceil(lon.count / 256),
-      tilesY: Math.ceil(lat.count / 256),
-    };
-  });
-  return parseManifest(JSON.stringify(m), "https://example.test/manifest.json");
+  return parseManifest(JSON.stringify(globalManifestJson()), "https://example.test/manifest.json");
 }
 
 describe("selectLevel", () => {

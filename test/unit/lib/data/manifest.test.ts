@@ -1,6 +1,6 @@
 import { parseManifest } from "../../../../lib/data/manifest";
 import { TileDataError } from "../../../../lib/data/errors";
-import { goodManifest } from "../support/tileSet";
+import { globalManifestJson, goodManifest } from "../support/tileSet";
 
 const URL = "https://example.test/sets/hato/manifest.json";
 type Json = Record<string, any>; // eslint-disable-line @typescript-eslint/no-explicit-any
@@ -21,20 +21,7 @@ describe("parseManifest", () => {
   });
 
   test("reads a four-level global pyramid laid out by the contract's formulas", () => {
-    const m = goodManifest() as Json;
-    m.grid.longitude = { start: 0, step: 0.25, count: 1440 };
-    m.grid.latitude = { start: -90, step: 0.25, count: 721 };
-    m.tiles.levels = [8, 4, 2, 1].map((f) => {
-      const lon = { start: ((f - 1) * 0.25) / 2, step: f * 0.25, count: Math.ceil(1440 / f) };
-      const lat = { start: -90 + ((f - 1) * 0.25) / 2, step: f * 0.25, count: Math.ceil(721 / f) };
-      return {
-        factor: f,
-        longitude: lon,
-        latitude: lat,
-        tilesX: Math.ceil(lon.count / 256),
-        tilesY: Math.ceil(lat.count / 256),
-      };
-    });
+    const m = globalManifestJson();
     const manifest = parseManifest(JSON.stringify(m), URL);
     expect(manifest.tiles.levels.map((l) => [l.longitude.count, l.latitude.count])).toEqual([
       [180, 91],

@@ -68,3 +68,22 @@ export function response(status: number, body: Uint8Array | string = new Uint8Ar
     arrayBuffer: async () => bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer,
   };
 }
+
+/** A valid manifest object on a global 0.25° grid: four levels, level 0 = 180 × 91 columns in one tile. */
+export function globalManifestJson(): Record<string, unknown> {
+  const m = goodManifest() as Record<string, any>; // eslint-disable-line @typescript-eslint/no-explicit-any
+  m.grid.longitude = { start: 0, step: 0.25, count: 1440 };
+  m.grid.latitude = { start: -90, step: 0.25, count: 721 };
+  m.tiles.levels = [8, 4, 2, 1].map((f) => {
+    const lon = { start: ((f - 1) * 0.25) / 2, step: f * 0.25, count: Math.ceil(1440 / f) };
+    const lat = { start: -90 + ((f - 1) * 0.25) / 2, step: f * 0.25, count: Math.ceil(721 / f) };
+    return {
+      factor: f,
+      longitude: lon,
+      latitude: lat,
+      tilesX: Math.ceil(lon.count / 256),
+      tilesY: Math.ceil(lat.count / 256),
+    };
+  });
+  return m;
+}
