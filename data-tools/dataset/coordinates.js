@@ -4,6 +4,7 @@
 // duplicates, regular where the tiles need it). Attributes are trusted before
 // names: CF standard_name, then axis, then units, then the usual names.
 import { DataError } from "../errors.js";
+import { ROLE_BY_NAME, ROLE_BY_STANDARD_NAME } from "../readers/roles.js";
 
 /** @typedef {import("./types.js").NetCDFFile} NetCDFFile */
 /** @typedef {import("./types.js").NetCDFVariable} NetCDFVariable */
@@ -18,33 +19,19 @@ import { DataError } from "../errors.js";
  * @property {{ name: string, index: number, size: number }[]} extra any other dimension (ensemble member, expver, …)
  */
 
-const STANDARD_NAMES = /** @type {Record<string, Axis>} */ ({
-  longitude: "longitude",
-  grid_longitude: "longitude",
-  latitude: "latitude",
-  grid_latitude: "latitude",
-  time: "time",
-  air_pressure: "vertical",
-  height: "vertical",
-  altitude: "vertical",
-  height_above_mean_sea_level: "vertical",
-});
 const AXES = /** @type {Record<string, Axis>} */ ({ X: "longitude", Y: "latitude", Z: "vertical", T: "time" });
-const NAMES = /** @type {Record<string, Axis>} */ ({
-  lon: "longitude",
-  longitude: "longitude",
-  lat: "latitude",
-  latitude: "latitude",
-  time: "time",
-  valid_time: "time",
-  level: "vertical",
-  lev: "vertical",
-  plev: "vertical",
-  pressure_level: "vertical",
-  isobaricinhpa: "vertical",
-  height: "vertical",
-  altitude: "vertical",
-});
+const AXIS_ROLES = new Set(["longitude", "latitude", "vertical", "time"]);
+
+/**
+ * A coordinate axis from the shared role tables of readers/roles.js, or undefined for a data role.
+ * @param {Readonly<Record<string, string>>} table
+ * @param {string} key
+ * @returns {Axis | undefined}
+ */
+function axisFrom(table, key) {
+  const role = Object.hasOwn(table, key) ? table[key] : undefined;
+  return role !== undefined && AXIS_ROLES.has(role) ? /** @type {Axis} */ (role) : undefined;
+}
 
 /** Factors from the pressure units found in reanalysis files to hPa. */
 const PRESSURE_TO_HPA = /** @type {Record<string, number>} */ ({
@@ -94,7 +81,8 @@ export function textAttribute(variable, name) {
 export function classifyDimension(file, dimension) {
   const coordinate = findVariable(file, dimension);
   const standardName = textAttribute(coordinate, "standard_name")?.toLowerCase();
-  if (standardName && STANDARD_NAMES[standardName]) return STANDARD_NAMES[standardName];
+  const byStandardName = standardName ? axisFrom(ROLE_BY_STANDARD_NAME, standardName) : undefined;
+  if (byStandardName) return byStandardName;
   const axis = textAttribute(coordinate, "axis")?.toUpperCase();
   if (axis && AXES[axis]) return AXES[axis];
   const units = textAttribute(coordinate, "units")?.toLowerCase().replace(/\s+/g, "") ?? "";
@@ -102,7 +90,7 @@ export function classifyDimension(file, dimension) {
   if (/^degrees?_?n(orth)?$/.test(units)) return "latitude";
   if (/since/.test(units)) return "time";
   if (PRESSURE_TO_HPA[units] !== undefined && coordinate?.dimensions.length === 1) return "vertical";
-  return NAMES[dimension.toLowerCase()];
+  return axisFrom(ROLE_BY_NAME, dimension.toLowerCase());
 }
 
 /**

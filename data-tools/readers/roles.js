@@ -10,8 +10,9 @@
  * @typedef {"u" | "v" | "w" | "omega" | "speed" | "geopotential" | "geopotential-height" | "longitude" | "latitude" | "vertical" | "time" | "ensemble" | "extra"} Role
  */
 
-/** @type {Record<string, Role>} */
-const BY_STANDARD_NAME = {
+/** Roles by CF standard_name; also the source of truth for coordinate axes (dataset/coordinates.js). */
+/** @type {Readonly<Record<string, Role>>} */
+export const ROLE_BY_STANDARD_NAME = {
   eastward_wind: "u",
   northward_wind: "v",
   lagrangian_tendency_of_air_pressure: "omega",
@@ -33,8 +34,8 @@ const BY_STANDARD_NAME = {
 };
 
 /** Lower-cased names used by ERA5, NCEP/NCAR, CMIP, GRIB conversions and WRF post-processing. */
-/** @type {Record<string, Role>} */
-const BY_NAME = {
+/** @type {Readonly<Record<string, Role>>} */
+export const ROLE_BY_NAME = {
   u: "u",
   uwnd: "u",
   u10: "u",
@@ -70,6 +71,7 @@ const BY_NAME = {
   pressure_level: "vertical",
   isobaricinhpa: "vertical",
   height: "vertical",
+  altitude: "vertical",
   number: "ensemble",
   member: "ensemble",
   ensemble: "ensemble",
@@ -126,11 +128,11 @@ function roleOf(variable) {
   const isCoordinate = variable.shape.length === 1 && variable.dimensions[0] === variable.name;
   const units = normalUnits(variable.attributes.units);
   const standardName = variable.attributes.standard_name;
-  let role = typeof standardName === "string" ? BY_STANDARD_NAME[standardName] : undefined;
+  let role = typeof standardName === "string" ? ROLE_BY_STANDARD_NAME[standardName] : undefined;
   if (role === undefined && isCoordinate) role = roleFromUnits(units) ?? undefined;
   if (role === undefined) {
     const lower = variable.name.toLowerCase();
-    role = lower === "w" ? "w" : Object.hasOwn(BY_NAME, lower) ? BY_NAME[lower] : undefined;
+    role = lower === "w" ? "w" : Object.hasOwn(ROLE_BY_NAME, lower) ? ROLE_BY_NAME[lower] : undefined;
   }
   if (role === undefined) return isCoordinate ? "extra" : null;
   const isAxisRole = ["longitude", "latitude", "vertical", "time", "ensemble"].includes(role);
