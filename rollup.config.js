@@ -4,8 +4,10 @@
 // Cesium is never bundled: two copies of @cesium/engine in one app break its
 // ContextLimits singleton.
 import { readFileSync } from "node:fs";
+import path from "node:path";
 import nodeResolve from "@rollup/plugin-node-resolve";
 import typescript from "@rollup/plugin-typescript";
+import { rollup } from "rollup";
 
 const pkg = JSON.parse(readFileSync(new URL("./package.json", import.meta.url), "utf8"));
 
@@ -20,6 +22,30 @@ function glsl() {
   };
 }
 
+/**
+ * `import source from "worker-source:./x"`: bundles lib/…/x.ts (with its
+ * dependencies, fast-png included) into a standalone worker script and inlines
+ * it as a string, so starting a worker fetches nothing.
+ */
+function workerSource() {
+  const PREFIX = "worker-source:";
+  return {
+    name: "worker-source",
+    resolveId(id, importer) {
+      if (!id.startsWith(PREFIX) || !importer) return null;
+      return PREFIX + path.resolve(path.dirname(importer), id.slice(PREFIX.length)) + ".ts";
+    },
+    async load(id) {
+      if (!id.startsWith(PREFIX)) return null;
+      const input = id.slice(PREFIX.length);
+      const bundle = await rollup({ input, plugins: codePlugins() });
+      const { output } = await bundle.generate({ format: "iife" });
+      await bundle.close();
+      return `export default ${JSON.stringify(output[0].code)};`;
+    },
+  };
+}
+
 /** Stamps the package version into lib/version.ts. */
 function version() {
   return {
@@ -30,9 +56,8 @@ function version() {
   };
 }
 
-const plugins = () => [
+const codePlugins = () => [
   nodeResolve({ browser: true, extensions: [".ts", ".js", ".mjs"] }),
-  version(),
   glsl(),
   typescript({
     tsconfig: "./tsconfig.json",
@@ -40,6 +65,8 @@ const plugins = () => [
     compilerOptions: { noEmit: false, allowJs: false, checkJs: false, outDir: "dist" },
   }),
 ];
+
+const plugins = () => [workerSource(), version(), ...codePlugins()];
 
 export default [
   {

@@ -144,7 +144,9 @@ async function prepare(files, options, deps, close) {
 }
 
 /**
- * The tiled variables: u, v, w, speed (read or derived) and the scalars.
+ * The tiled variables: u, v, speed (read or derived), w and the scalars. Speed
+ * comes right after u and v so that, when it is derived, the two can be let go
+ * before w is read (see lastSlabCache).
  * @param {import("./catalogue.js").Resolved} resolved
  * @returns {Source[]}
  */
@@ -166,6 +168,15 @@ function describeSources(resolved) {
     { meta: meta(resolved.u, "u", "u"), entry: resolved.u },
     { meta: meta(resolved.v, "v", "v"), entry: resolved.v },
   ];
+  if (resolved.speed) {
+    sources.push({ meta: meta(resolved.speed, "speed", "speed"), entry: resolved.speed });
+  } else {
+    const units = sources[0].meta.units;
+    sources.push({
+      meta: { name: "speed", role: "speed", units, longName: "wind speed", standardName: "wind_speed" },
+      derive: "speed",
+    });
+  }
   if (resolved.w) {
     const omega = resolved.w.role === "omega" || isPressureTendency(textAttribute(resolved.w.variable, "units"));
     const base = meta(resolved.w, "w", "w");
@@ -177,15 +188,6 @@ function describeSources(resolved) {
       standardName: "upward_air_velocity",
     };
     sources.push({ meta: omega ? converted : base, entry: resolved.w, omega });
-  }
-  if (resolved.speed) {
-    sources.push({ meta: meta(resolved.speed, "speed", "speed"), entry: resolved.speed });
-  } else {
-    const units = sources[0].meta.units;
-    sources.push({
-      meta: { name: "speed", role: "speed", units, longName: "wind speed", standardName: "wind_speed" },
-      derive: "speed",
-    });
   }
   for (const entry of resolved.scalars) sources.push({ meta: meta(entry, "scalar", entry.variable.name), entry });
   return sources;
@@ -211,8 +213,10 @@ function storedReader(sources, plan, grid) {
 }
 
 /**
- * Checks the arguments of readSlab and keeps the last slab of each variable, so
- * that u and v read for the u and v tiles serve the derived speed too.
+ * Checks the arguments of readSlab and keeps the u and v slabs of the current
+ * time step, so that those read for the u and v tiles serve the derived speed
+ * too, and lets them go once speed is made. Nothing else is kept: memory stays
+ * about three slabs (u, v and speed), whatever the number of variables.
  * @param {Source[]} sources
  * @param {number} timeCount
  * @param {(source: Source, timeIndex: number, read: (name: string, timeIndex: number) => Promise<Float32Array>) => Promise<Float32Array>} produce
@@ -222,6 +226,7 @@ function lastSlabCache(sources, timeCount, produce) {
   /** @type {Map<string, { timeIndex: number, slab: Float32Array }>} */
   const last = new Map();
   const byName = new Map(sources.map((source) => [source.meta.name, source]));
+  const kept = new Set(sources.some((source) => source.derive === "speed") ? ["u", "v"] : []);
   /** @type {(name: string, timeIndex: number) => Promise<Float32Array>} */
   const read = async (name, timeIndex) => {
     const source = byName.get(name);
@@ -231,8 +236,11 @@ function lastSlabCache(sources, timeCount, produce) {
     }
     const cached = last.get(name);
     if (cached && cached.timeIndex === timeIndex) return cached.slab;
+    for (const [key, entry] of last) if (entry.timeIndex !== timeIndex) last.delete(key);
     const slab = await produce(source, timeIndex, read);
-    last.set(name, { timeIndex, slab });
+    if (kept.has(name)) last.set(name, { timeIndex, slab });
+    // Speed is the only reader of the kept slabs: after it, nothing holds them.
+    if (source.derive === "speed") last.clear();
     return slab;
   };
   return read;

@@ -46,13 +46,16 @@ export function decodingOf(attributes) {
 
 /**
  * Applies CF decoding: missing and out-of-range stored values become NaN, the rest
- * `raw * scale_factor + add_offset`. O(n) with no allocation besides the result.
+ * `raw * scale_factor + add_offset`. O(n). Float variables are decoded in place
+ * (`raw` is overwritten and returned), so a float32 slab is never held twice:
+ * pass stored values this call may own.
  * @param {import("./types.js").TypedArray} raw stored values
  * @param {Decoding} decoding from {@link decodingOf}
  * @returns {Float32Array}
  */
 export function decodeToFloat32(raw, decoding) {
-  return /** @type {Float32Array} */ (decodeInto(new Float32Array(raw.length), raw, decoding));
+  const out = raw instanceof Float32Array ? raw : new Float32Array(raw.length);
+  return /** @type {Float32Array} */ (decodeInto(out, raw, decoding));
 }
 
 /**

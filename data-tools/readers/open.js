@@ -129,6 +129,7 @@ export async function openNetCDF(path) {
   };
   /** @param {string} name @param {number[]} [start] @param {number[]} [count] */
   const read = async (name, start, count) => {
+    // readRaw returns a fresh array, which decodeToFloat32 may decode in place.
     const values = await readRaw(name, start, count);
     return decodeToFloat32(values, decodingOf(variableNamed(name).attributes));
   };

@@ -98,7 +98,7 @@ export class TileLoader {
    *   as a second concurrent call gets the first call's result.
    * @returns The parsed tile, or undefined after the last try failed, during the failure cooldown, or after destroy.
    */
-  load<T>(url: string, parse: (bytes: Uint8Array) => T): Promise<T | undefined> {
+  load<T>(url: string, parse: (bytes: Uint8Array) => T | Promise<T>): Promise<T | undefined> {
     const shared = this.inFlight.get(url);
     if (shared !== undefined) return shared as Promise<T | undefined>;
     const failedAtMs = this.failedAtMs.get(url);
@@ -119,7 +119,7 @@ export class TileLoader {
     return this.destroyController.signal.aborted;
   }
 
-  private async loadWithRetries<T>(url: string, parse: (bytes: Uint8Array) => T): Promise<T | undefined> {
+  private async loadWithRetries<T>(url: string, parse: (bytes: Uint8Array) => T | Promise<T>): Promise<T | undefined> {
     let lastError = new Error("not tried");
     for (let attempt = 1; attempt <= this.maximumAttempts; attempt++) {
       if (attempt > 1) {
@@ -129,7 +129,7 @@ export class TileLoader {
       try {
         const bytes = await this.fetchBytes(url);
         if (this.destroyed) return undefined;
-        const result = parse(bytes);
+        const result = await parse(bytes);
         this.failedAtMs.delete(url);
         return result;
       } catch (error) {

@@ -2,7 +2,7 @@ import { LruCache } from "../data/cache";
 import { TileLoader, type FetchLike, type TileLoadFailure } from "../data/loader";
 import { MANIFEST_LIMITS, type Manifest, type VariableMeta } from "../data/manifestTypes";
 import { sampleTrilinear, type VolumeGeometry } from "../data/sampler";
-import { decodeTile } from "../data/tileCodec";
+import type { TileDecoder } from "../data/tileDecoder";
 import { tilePlacementInto, type TilePlacement } from "../data/tileGrid";
 import { tileUrl, type TileAddress } from "../data/tileUrl";
 
@@ -16,6 +16,8 @@ export interface TileFailure extends TileAddress {
 /** Options of {@link TileStore}. */
 export interface TileStoreOptions {
   readonly fetch: FetchLike;
+  /** Decodes the tiles (in workers where it can); the store destroys it with itself. */
+  readonly decoder: TileDecoder;
   /** Bytes of decoded tiles kept on the CPU. */
   readonly cpuMemoryBudgetBytes: number;
   readonly onFailure: (failure: TileFailure) => void;
@@ -31,6 +33,7 @@ export class TileStore {
   private readonly variableMetas: readonly VariableMeta[];
   private readonly cache: LruCache<number, Float32Array>;
   private readonly loader: TileLoader;
+  private readonly decoder: TileDecoder;
   private readonly pending = new Set<number>();
   private readonly addressOfUrl = new Map<string, TileAddress>();
   private readonly failures = new Map<number, TileFailure>();
@@ -55,10 +58,16 @@ export class TileStore {
       heights: manifest.grid.heights,
     }));
     this.cache = new LruCache(options.cpuMemoryBudgetBytes);
+    this.decoder = options.decoder;
     this.loader = new TileLoader({
       fetch: options.fetch,
       onFailure: (failure) => this.reportFailure(failure, options),
     });
+  }
+
+  /** Web Workers decoding this store's tiles (0: every tile on the calling thread). */
+  get decodeWorkerCount(): number {
+    return this.decoder.workerCount;
   }
 
   /** Number key of a whole level volume (variable, time, level). */
@@ -103,7 +112,7 @@ export class TileStore {
     this.pending.add(key);
     this.addressOfUrl.set(url, address);
     try {
-      const tile = await this.loader.load(url, (bytes) => decodeTile(bytes, meta, timeIndex, size, url));
+      const tile = await this.loader.load(url, (bytes) => this.decoder.decode(bytes, meta, timeIndex, size, url));
       if (tile !== undefined) {
         this.failures.delete(key);
         this.cache.set(key, tile, tile.byteLength);
@@ -143,6 +152,7 @@ export class TileStore {
   /** Frees every cached tile and stops every load. */
   destroy(): void {
     this.loader.destroy();
+    this.decoder.destroy();
     this.cache.clear();
     this.failures.clear();
   }

@@ -1,3 +1,5 @@
+import decodeWorkerSource from "worker-source:../data/decodeWorker";
+import { TileDecoder } from "../data/tileDecoder";
 import { DeveloperError, Event, RuntimeError } from "cesium";
 import { ContextLimits, type Context } from "../cesium/private";
 import { assertWebGL2 } from "../cesium/webgl2";
@@ -58,7 +60,7 @@ export class TyphoonField {
   /** The validated manifest. */
   readonly manifest: Manifest;
 
-  private readonly options: Required<Omit<TyphoonFieldOptions, "fetch">>;
+  private readonly options: Required<Omit<TyphoonFieldOptions, "fetch" | "decodeWorkers">>;
   private readonly tiles: TileStore;
   private readonly textures: TextureStore;
   private readonly variableIndex = new Map<string, number>();
@@ -96,6 +98,7 @@ export class TyphoonField {
     this.variables = variables;
     this.tiles = new TileStore(manifest, manifestUrl, {
       fetch,
+      decoder: new TileDecoder({ workerSource: decodeWorkerSource, workerCount: options.decodeWorkers }),
       cpuMemoryBudgetBytes: this.options.cpuMemoryBudgetBytes,
       onFailure: (failure) => this.raiseError(failure),
     });
@@ -256,6 +259,11 @@ export class TyphoonField {
     return result;
   }
 
+  /** Web Workers decoding tiles off the main thread (0 where the page cannot start them, or with `decodeWorkers: 0`). */
+  get decodeWorkerCount(): number {
+    return this.tiles.decodeWorkerCount;
+  }
+
   /** True after {@link destroy}. */
   isDestroyed(): boolean {
     return this.destroyed;
@@ -400,6 +408,12 @@ function checkOptions(options: TyphoonFieldOptions): void {
     if (value !== undefined && !(typeof value === "number" && value > 0)) {
       throw new DeveloperError(`TyphoonField.fromUrl: options.${key} must be a number > 0, got ${String(value)}.`);
     }
+  }
+  const workers = options.decodeWorkers;
+  if (workers !== undefined && !(Number.isInteger(workers) && workers >= 0 && workers <= 16)) {
+    throw new DeveloperError(
+      `TyphoonField.fromUrl: options.decodeWorkers must be an integer in [0, 16], got ${String(workers)}.`,
+    );
   }
   const modes: readonly TimeMode[] = ["clamp", "hide"];
   if (options.timeMode !== undefined && !modes.includes(options.timeMode)) {

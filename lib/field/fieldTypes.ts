@@ -19,6 +19,11 @@ export interface TyphoonFieldOptions {
   readonly maximumScreenSpaceError?: number;
   /** Store values as R32F where the GPU filters FLOAT textures (OES_texture_float_linear), else R16F. Default false. */
   readonly preferFloatTextures?: boolean;
+  /**
+   * Web Workers that decode tile PNGs of 32 KiB or more off the main thread; 0 decodes every tile on the main
+   * thread. Default: `navigator.hardwareConcurrency` − 1, between 1 and 4.
+   */
+  readonly decodeWorkers?: number;
 }
 
 /** The defaults of {@link TyphoonFieldOptions}. */

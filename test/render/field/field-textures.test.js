@@ -3,7 +3,7 @@
 // WebGL2 3D textures, and the texels read back from the GPU equal the tile
 // values (within the tile quantization plus half-float rounding).
 /* global Cesium, CesiumTyphoon */
-import { mkdirSync, rmSync } from "node:fs";
+import { mkdirSync, rmSync, statSync } from "node:fs";
 import path from "node:path";
 import { main } from "../../../data-tools/cli/main.js";
 import { readManifest, readTile } from "../../../data-tools/index.js";
@@ -21,7 +21,8 @@ beforeAll(async () => {
   rmSync(WORK, { recursive: true, force: true });
   mkdirSync(WORK, { recursive: true });
   const nc = path.join(WORK, "hato-small.nc");
-  const synth = ["synth", "--out", nc, "--resolution", "0.5", "--levels", "1000,850,500,200"];
+  // 0.25°, 6 levels: tiles of more than 32 KiB, which TyphoonField decodes in its Web Workers.
+  const synth = ["synth", "--out", nc, "--levels", "1000,925,850,700,500,200"];
   expect(
     await main([...synth, "--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"]),
   ).toBe(0);
@@ -37,6 +38,7 @@ afterAll(async () => {
 
 test("the bracketing time steps reach the GPU as 3D textures holding the tile values, and destroy() frees them", async () => {
   const manifest = await readManifest(TILES);
+  expect(statSync(path.join(TILES, "speed/2/0/0_0.png")).size).toBeGreaterThan(32 * 1024);
   const finest = manifest.tiles.levels.length - 1;
   const { values, width, height, depth } = await readTile(TILES, "speed", 2, { level: finest, x: 0, y: 0 });
   const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
@@ -95,7 +97,14 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
         texels,
         glError: gl.getError(),
         sample: field.sample("speed", 117, 20, 1500, viewer.clock.currentTime),
+        decodeWorkerCount: field.decodeWorkerCount,
       };
+      // The same tiles decoded on the main thread give the same values.
+      const mainThread = await CesiumTyphoon.TyphoonField.fromUrl(manifestUrl, { decodeWorkers: 0 });
+      await mainThread.prepareSample("speed", viewer.clock.currentTime);
+      summary.mainThreadWorkerCount = mainThread.decodeWorkerCount;
+      summary.mainThreadSample = mainThread.sample("speed", 117, 20, 1500, viewer.clock.currentTime);
+      mainThread.destroy();
       viewer.scene.primitives.removeAll();
       field.destroy();
       summary.freed = !gl.isTexture(webglTexture);
@@ -130,6 +139,10 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
   expect(compared).toBeGreaterThan(1000);
   expect(worst).toBeLessThanOrEqual(1);
   expect(typeof result.sample).toBe("number");
+  // Tiles were decoded by Web Workers, and identically to the main-thread decoder.
+  expect(result.decodeWorkerCount).toBeGreaterThan(0);
+  expect(result.mainThreadWorkerCount).toBe(0);
+  expect(result.mainThreadSample).toBe(result.sample);
   expect(result.freed).toBe(true);
   expect(result.isDestroyed).toBe(true);
 });

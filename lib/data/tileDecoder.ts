@@ -1,0 +1,136 @@
+/**
+ * Tile decoding off the main thread, where that is cheaper.
+ *
+ * A 16-bit tile of the sample (101 × 81 columns × 14 levels) takes a few
+ * milliseconds to inflate and dequantize: done on the main thread while the
+ * clock animates, that is a dropped frame per tile. A small pool of Web
+ * Workers decodes tiles at least `workerMinimumBytes` large; smaller ones are
+ * decoded on the calling thread, where a worker's message round trip would
+ * cost more than the decode. Without Worker support (Node, tests, a strict
+ * CSP that forbids blob: workers) everything is decoded on the calling thread.
+ */
+import { DataUsageError, TileDataError } from "./errors";
+import type { VariableMeta } from "./manifestTypes";
+import { decodeTile, type TileSize } from "./tileCodec";
+
+/** What the page sends a worker. `bytes` is transferred. */
+export interface DecodeRequest {
+  readonly id: number;
+  readonly bytes: Uint8Array;
+  readonly variable: VariableMeta;
+  readonly timeIndex: number;
+  readonly size: TileSize;
+  readonly url: string;
+}
+
+/** What a worker answers: the values (transferred), or the error's message. */
+export type DecodeReply =
+  | { readonly id: number; readonly values: Float32Array }
+  | { readonly id: number; readonly error: string; readonly usage: boolean };
+
+/** Options of {@link TileDecoder}. */
+export interface TileDecoderOptions {
+  /** The worker script's text (the bundled decodeWorker.ts); empty: no workers. */
+  readonly workerSource: string;
+  /** Workers in the pool. Default: hardwareConcurrency − 1, between 1 and 4. 0 decodes on the calling thread. */
+  readonly workerCount?: number;
+  /** PNGs smaller than this are decoded on the calling thread. Default 32 KiB. */
+  readonly workerMinimumBytes?: number;
+}
+
+interface Pending {
+  readonly url: string;
+  resolve(values: Float32Array): void;
+  reject(error: Error): void;
+}
+
+/** Decodes tile PNGs (see tileCodec.ts), in workers where the environment allows. */
+export class TileDecoder {
+  private readonly workers: Worker[] = [];
+  private readonly pending = new Map<number, Pending>();
+  private readonly workerMinimumBytes: number;
+  private nextId = 1;
+  private nextWorker = 0;
+  private workerUrl: string | undefined;
+
+  constructor(options: TileDecoderOptions) {
+    this.workerMinimumBytes = options.workerMinimumBytes ?? 32 * 1024;
+    const count = options.workerCount ?? defaultWorkerCount();
+    if (count > 0 && options.workerSource !== "" && canStartWorkers()) {
+      this.workerUrl = URL.createObjectURL(new Blob([options.workerSource], { type: "text/javascript" }));
+      for (let i = 0; i < count; i++) {
+        const worker = new Worker(this.workerUrl);
+        worker.onmessage = (event: MessageEvent<DecodeReply>) => this.settle(event.data);
+        // A worker that cannot start (a CSP without blob: workers) fails its tiles once; the loader's retry
+        // then decodes them on the calling thread.
+        worker.onerror = () => this.stopWorkers("the decoding worker failed to start or crashed");
+        this.workers.push(worker);
+      }
+    }
+  }
+
+  /** Workers in use (0 when every tile is decoded on the calling thread). */
+  get workerCount(): number {
+    return this.workers.length;
+  }
+
+  /**
+   * Decodes one tile, with the errors of {@link decodeTile}. `bytes` is transferred to a worker
+   * (and unusable afterwards) when a worker decodes it.
+   */
+  decode(
+    bytes: Uint8Array,
+    variable: VariableMeta,
+    timeIndex: number,
+    size: TileSize,
+    url: string,
+  ): Promise<Float32Array> {
+    if (this.workers.length === 0 || bytes.byteLength < this.workerMinimumBytes) {
+      try {
+        return Promise.resolve(decodeTile(bytes, variable, timeIndex, size, url));
+      } catch (error) {
+        return Promise.reject(error);
+      }
+    }
+    const id = this.nextId++;
+    const worker = this.workers[this.nextWorker];
+    this.nextWorker = (this.nextWorker + 1) % this.workers.length;
+    return new Promise<Float32Array>((resolve, reject) => {
+      this.pending.set(id, { url, resolve, reject });
+      const request: DecodeRequest = { id, bytes, variable, timeIndex, size, url };
+      worker.postMessage(request, [bytes.buffer]);
+    });
+  }
+
+  /** Ends the workers; decodes still in flight reject. */
+  destroy(): void {
+    this.stopWorkers("TileDecoder destroyed");
+  }
+
+  private stopWorkers(reason: string): void {
+    for (const worker of this.workers) worker.terminate();
+    this.workers.length = 0;
+    if (this.workerUrl !== undefined) URL.revokeObjectURL(this.workerUrl);
+    this.workerUrl = undefined;
+    for (const pending of this.pending.values())
+      pending.reject(new TileDataError(`${pending.url}: ${reason}`, pending.url));
+    this.pending.clear();
+  }
+
+  private settle(reply: DecodeReply): void {
+    const pending = this.pending.get(reply.id);
+    if (pending === undefined) return;
+    this.pending.delete(reply.id);
+    if ("values" in reply) pending.resolve(reply.values);
+    else pending.reject(reply.usage ? new DataUsageError(reply.error) : new TileDataError(reply.error, pending.url));
+  }
+}
+
+function canStartWorkers(): boolean {
+  return typeof Worker === "function" && typeof Blob === "function" && typeof URL.createObjectURL === "function";
+}
+
+function defaultWorkerCount(): number {
+  const cores = typeof navigator !== "undefined" ? (navigator.hardwareConcurrency ?? 2) : 2;
+  return Math.min(4, Math.max(1, cores - 1));
+}
