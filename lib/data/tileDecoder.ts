@@ -1,13 +1,15 @@
 /**
  * Tile decoding off the main thread, where that is cheaper.
  *
- * A 16-bit tile of the sample (101 × 81 columns × 14 levels) takes a few
- * milliseconds to inflate and dequantize: done on the main thread while the
- * clock animates, that is a dropped frame per tile. A small pool of Web
- * Workers decodes tiles at least `workerMinimumBytes` large; smaller ones are
- * decoded on the calling thread, where a worker's message round trip would
- * cost more than the decode. Without Worker support (Node, tests, a strict
- * CSP that forbids blob: workers) everything is decoded on the calling thread.
+ * Measured in headless Chromium on this project's machine: a 187 KB tile of
+ * the sample (101 × 81 columns × 14 levels, 16-bit) inflates and dequantizes
+ * in about 9 ms, in one task; starting the worker pool costs about 100 ms,
+ * once. So tiles are decoded on the calling thread up to `workerMinimumBytes`
+ * (default 256 KiB, about 12 ms: most of a 60 Hz frame), and larger ones — a
+ * full 256 × 256-column tile of many levels is megabytes, hundreds of ms — in
+ * a small pool of Web Workers, started on first need. Without Worker support
+ * (Node, tests, a CSP that forbids blob: workers) everything is decoded on the
+ * calling thread.
  */
 import { DataUsageError, TileDataError } from "./errors";
 import type { VariableMeta } from "./manifestTypes";
@@ -34,7 +36,7 @@ export interface TileDecoderOptions {
   readonly workerSource: string;
   /** Workers in the pool. Default: hardwareConcurrency − 1, between 1 and 4. 0 decodes on the calling thread. */
   readonly workerCount?: number;
-  /** PNGs smaller than this are decoded on the calling thread. Default 32 KiB. */
+  /** PNGs smaller than this are decoded on the calling thread. Default 256 KiB. */
   readonly workerMinimumBytes?: number;
 }
 
@@ -52,12 +54,20 @@ export class TileDecoder {
   private nextId = 1;
   private nextWorker = 0;
   private workerUrl: string | undefined;
+  /** Workers still to start (on the first tile that needs one); 0 once started, failed or destroyed. */
+  private workersToStart: number;
 
-  constructor(options: TileDecoderOptions) {
-    this.workerMinimumBytes = options.workerMinimumBytes ?? 32 * 1024;
+  constructor(private readonly options: TileDecoderOptions) {
+    this.workerMinimumBytes = options.workerMinimumBytes ?? 256 * 1024;
     const count = options.workerCount ?? defaultWorkerCount();
-    if (count > 0 && options.workerSource !== "" && canStartWorkers()) {
-      this.workerUrl = URL.createObjectURL(new Blob([options.workerSource], { type: "text/javascript" }));
+    this.workersToStart = count > 0 && options.workerSource !== "" && canStartWorkers() ? count : 0;
+  }
+
+  private startWorkers(): void {
+    const count = this.workersToStart;
+    this.workersToStart = 0;
+    if (count > 0) {
+      this.workerUrl = URL.createObjectURL(new Blob([this.options.workerSource], { type: "text/javascript" }));
       for (let i = 0; i < count; i++) {
         const worker = new Worker(this.workerUrl);
         worker.onmessage = (event: MessageEvent<DecodeReply>) => this.settle(event.data);
@@ -69,7 +79,7 @@ export class TileDecoder {
     }
   }
 
-  /** Workers in use (0 when every tile is decoded on the calling thread). */
+  /** Workers started and running (0 before the first large tile, or when every tile is decoded on the calling thread). */
   get workerCount(): number {
     return this.workers.length;
   }
@@ -85,6 +95,7 @@ export class TileDecoder {
     size: TileSize,
     url: string,
   ): Promise<Float32Array> {
+    if (bytes.byteLength >= this.workerMinimumBytes && this.workersToStart > 0) this.startWorkers();
     if (this.workers.length === 0 || bytes.byteLength < this.workerMinimumBytes) {
       try {
         return Promise.resolve(decodeTile(bytes, variable, timeIndex, size, url));
@@ -108,6 +119,7 @@ export class TileDecoder {
   }
 
   private stopWorkers(reason: string): void {
+    this.workersToStart = 0;
     for (const worker of this.workers) worker.terminate();
     this.workers.length = 0;
     if (this.workerUrl !== undefined) URL.revokeObjectURL(this.workerUrl);

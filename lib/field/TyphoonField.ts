@@ -60,7 +60,7 @@ export class TyphoonField {
   /** The validated manifest. */
   readonly manifest: Manifest;
 
-  private readonly options: Required<Omit<TyphoonFieldOptions, "fetch" | "decodeWorkers">>;
+  private readonly options: Required<Omit<TyphoonFieldOptions, "fetch" | "decodeWorkers" | "decodeWorkerMinimumBytes">>;
   private readonly tiles: TileStore;
   private readonly textures: TextureStore;
   private readonly variableIndex = new Map<string, number>();
@@ -98,7 +98,11 @@ export class TyphoonField {
     this.variables = variables;
     this.tiles = new TileStore(manifest, manifestUrl, {
       fetch,
-      decoder: new TileDecoder({ workerSource: decodeWorkerSource, workerCount: options.decodeWorkers }),
+      decoder: new TileDecoder({
+        workerSource: decodeWorkerSource,
+        workerCount: options.decodeWorkers,
+        workerMinimumBytes: options.decodeWorkerMinimumBytes,
+      }),
       cpuMemoryBudgetBytes: this.options.cpuMemoryBudgetBytes,
       onFailure: (failure) => this.raiseError(failure),
     });
@@ -403,6 +407,14 @@ export class TyphoonField {
 
 /** Checks the numeric and enumerated options before any fetch. */
 function checkOptions(options: TyphoonFieldOptions): void {
+  if (
+    options.decodeWorkerMinimumBytes !== undefined &&
+    !(typeof options.decodeWorkerMinimumBytes === "number" && options.decodeWorkerMinimumBytes >= 0)
+  ) {
+    throw new DeveloperError(
+      `TyphoonField.fromUrl: options.decodeWorkerMinimumBytes must be a number ≥ 0, got ${String(options.decodeWorkerMinimumBytes)}.`,
+    );
+  }
   for (const key of ["gpuMemoryBudgetBytes", "cpuMemoryBudgetBytes", "maximumScreenSpaceError"] as const) {
     const value = options[key];
     if (value !== undefined && !(typeof value === "number" && value > 0)) {

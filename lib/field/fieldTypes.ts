@@ -20,10 +20,15 @@ export interface TyphoonFieldOptions {
   /** Store values as R32F where the GPU filters FLOAT textures (OES_texture_float_linear), else R16F. Default false. */
   readonly preferFloatTextures?: boolean;
   /**
-   * Web Workers that decode tile PNGs of 32 KiB or more off the main thread; 0 decodes every tile on the main
-   * thread. Default: `navigator.hardwareConcurrency` − 1, between 1 and 4.
+   * Web Workers that decode large tile PNGs off the main thread, started on first need; 0 decodes every tile on the
+   * main thread. Default: `navigator.hardwareConcurrency` − 1, between 1 and 4.
    */
   readonly decodeWorkers?: number;
+  /**
+   * Tile PNGs at least this large go to the workers, bytes; smaller ones decode on the main thread, where they take
+   * less than a worker round trip costs to set up. Default 256 KiB (about 12 ms of decoding, measured).
+   */
+  readonly decodeWorkerMinimumBytes?: number;
 }
 
 /** The defaults of {@link TyphoonFieldOptions}. */

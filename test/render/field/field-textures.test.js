@@ -3,7 +3,7 @@
 // WebGL2 3D textures, and the texels read back from the GPU equal the tile
 // values (within the tile quantization plus half-float rounding).
 /* global Cesium, CesiumTyphoon */
-import { mkdirSync, rmSync, statSync } from "node:fs";
+import { mkdirSync, rmSync } from "node:fs";
 import path from "node:path";
 import { main } from "../../../data-tools/cli/main.js";
 import { readManifest, readTile } from "../../../data-tools/index.js";
@@ -21,7 +21,6 @@ beforeAll(async () => {
   rmSync(WORK, { recursive: true, force: true });
   mkdirSync(WORK, { recursive: true });
   const nc = path.join(WORK, "hato-small.nc");
-  // 0.25°, 6 levels: tiles of more than 32 KiB, which TyphoonField decodes in its Web Workers.
   const synth = ["synth", "--out", nc, "--levels", "1000,925,850,700,500,200"];
   expect(
     await main([...synth, "--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"]),
@@ -38,7 +37,6 @@ afterAll(async () => {
 
 test("the bracketing time steps reach the GPU as 3D textures holding the tile values, and destroy() frees them", async () => {
   const manifest = await readManifest(TILES);
-  expect(statSync(path.join(TILES, "speed/2/0/0_0.png")).size).toBeGreaterThan(32 * 1024);
   const finest = manifest.tiles.levels.length - 1;
   const { values, width, height, depth } = await readTile(TILES, "speed", 2, { level: finest, x: 0, y: 0 });
   const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
@@ -55,7 +53,8 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
       const viewer = createOfflineViewer(container, { useDefaultRenderLoop: false, animation: false, timeline: false });
       viewer.clock.currentTime = Cesium.JulianDate.fromIso8601("2017-08-23T04:00:00Z");
       setView(viewer, { longitude: 117, latitude: 20, height: 6e6 });
-      const field = await CesiumTyphoon.TyphoonField.fromUrl(manifestUrl);
+      // Every tile goes to the Web Workers here (decodeWorkerMinimumBytes: 0), to test that path.
+      const field = await CesiumTyphoon.TyphoonField.fromUrl(manifestUrl, { decodeWorkerMinimumBytes: 0 });
       const fieldErrors = [];
       field.errorEvent.addEventListener((error) => fieldErrors.push(error.message));
       let textures;

@@ -74,23 +74,28 @@ describe("TileDecoder", () => {
     expect(FakeWorker.started).toHaveLength(0);
   });
 
-  test("tiles at least workerMinimumBytes go to the workers in turn; smaller ones stay on the calling thread", async () => {
+  test("the workers start with the first tile that needs one, and take tiles in turn", async () => {
     const decoder = new TileDecoder({
       workerSource: "self.onmessage = () => {};",
       workerCount: 2,
       workerMinimumBytes: 0,
     });
-    expect(decoder.workerCount).toBe(2);
+    expect(decoder.workerCount).toBe(0);
     const results = await Promise.all([1, 2, 3].map(() => decoder.decode(png(), META, 0, SIZE, URL_)));
     for (const values of results) expect(Array.from(values.subarray(0, 3))).toEqual([1, 2, 3]);
+    expect(decoder.workerCount).toBe(2);
     expect(FakeWorker.started.map((worker) => worker.posted.length)).toEqual([2, 1]);
-
-    const small = new TileDecoder({ workerSource: "x", workerCount: 1, workerMinimumBytes: 1 << 20 });
-    await small.decode(png(), META, 0, SIZE, URL_);
-    expect(FakeWorker.started[2].posted).toHaveLength(0);
     decoder.destroy();
-    small.destroy();
     expect(FakeWorker.started.every((worker) => worker.terminated)).toBe(true);
+  });
+
+  test("tiles smaller than workerMinimumBytes decode on the calling thread, and start no worker", async () => {
+    const small = new TileDecoder({ workerSource: "x", workerCount: 1, workerMinimumBytes: 1 << 20 });
+    const values = await small.decode(png(), META, 0, SIZE, URL_);
+    expect(values[1]).toBe(2);
+    expect(small.workerCount).toBe(0);
+    expect(FakeWorker.started).toHaveLength(0);
+    small.destroy();
   });
 
   test("a worker's error comes back as the same kind of error decodeTile throws, naming the tile", async () => {
