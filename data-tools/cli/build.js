@@ -133,8 +133,10 @@ export async function run(argv, overrides = {}) {
   deps.signals.on("SIGTERM", onTerm);
   const startMs = Date.now();
   const progress = createProgress(deps.stderr, "tiles");
-  const field = await openField(positional, options, deps);
+  /** @type {Awaited<ReturnType<typeof openField>> | undefined} */
+  let field;
   try {
+    field = await openField(positional, options, deps);
     const result = await deps.writeTileSet({
       outDir: values.out,
       force: values.force === true,
@@ -156,7 +158,7 @@ export async function run(argv, overrides = {}) {
   } finally {
     deps.signals.off("SIGINT", onInt);
     deps.signals.off("SIGTERM", onTerm);
-    await field.close();
+    await field?.close();
   }
 }
 

@@ -181,8 +181,19 @@ export async function openNetCDF4(path) {
     return describe(path, file);
   } catch (error) {
     file.close();
-    throw error;
+    throw asDataError(path, error);
   }
+}
+
+/**
+ * HDF5 (through h5wasm) throws plain errors on a corrupted file; they are the file's fault, not a bug of the tool.
+ * @param {string} path
+ * @param {unknown} error
+ */
+function asDataError(path, error) {
+  if (error instanceof DataError) return error;
+  const message = error instanceof Error ? error.message.replace(/^error - /, "") : String(error);
+  return new DataError(path, `corrupted NetCDF4/HDF5 file (HDF5: ${message})`, { cause: error });
 }
 
 /**
@@ -226,8 +237,13 @@ function describe(path, file) {
     dimensions: [...dimensions.values()],
     globalAttributes: userAttributes(file),
     variables,
-    readSlab: async (variable, start, count) =>
-      readSlab(/** @type {import("h5wasm").Dataset} */ (byName.get(variable.name)), variable, start, count),
+    readSlab: async (variable, start, count) => {
+      try {
+        return readSlab(/** @type {import("h5wasm").Dataset} */ (byName.get(variable.name)), variable, start, count);
+      } catch (error) {
+        throw asDataError(path, error);
+      }
+    },
     close: async () => {
       file.close();
     },
