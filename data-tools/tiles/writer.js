@@ -71,7 +71,7 @@ async function writeInto(dir, options) {
   const { grid, times, variables, bits } = options;
   const levels = pyramidLevels(grid);
   const tilesPerSlab = levels.reduce((sum, level) => sum + level.tilesX * level.tilesY, 0);
-  const sink = tileSink(dir, tilesPerSlab * times.length * variables.length, options.onProgress);
+  const sink = tileSink(dir, options.outDir, tilesPerSlab * times.length * variables.length, options.onProgress);
   /** @type {Record<string, VariableEntry>} */
   const entries = {};
   for (const variable of variables) entries[variable.name] = emptyEntry(variable, bits);
@@ -139,10 +139,11 @@ async function writeSlab(slab, q, context, urlOf, save) {
 /**
  * Writes files under dir, creating folders once each, and counts tiles and bytes.
  * @param {string} dir
+ * @param {string} outDir the --out the user named, for errors
  * @param {number} totalTiles
  * @param {((done: number, total: number) => void) | undefined} onProgress
  */
-function tileSink(dir, totalTiles, onProgress) {
+function tileSink(dir, outDir, totalTiles, onProgress) {
   const madeFolders = new Set();
   let tiles = 0;
   let bytes = 0;
@@ -153,15 +154,45 @@ function tileSink(dir, totalTiles, onProgress) {
     async save(url, content, isTile) {
       const path = join(dir, url);
       const folder = dirname(path);
-      if (!madeFolders.has(folder)) await mkdir(folder, { recursive: true });
-      madeFolders.add(folder);
-      await writeFile(path, content);
+      try {
+        if (!madeFolders.has(folder)) await mkdir(folder, { recursive: true });
+        madeFolders.add(folder);
+        await writeFile(path, content);
+      } catch (error) {
+        throw writeFailure(outDir, url, error);
+      }
       bytes += content.length;
       if (!isTile) return;
       tiles++;
       onProgress?.(tiles, totalTiles);
     },
   };
+}
+
+/** What the system said, in words, for the errors a disk gives. */
+const WRITE_ERRORS = /** @type {Record<string, string>} */ ({
+  ENOSPC: "no space left on the device",
+  EDQUOT: "disk quota exceeded",
+  EROFS: "the file system is read-only",
+  EACCES: "permission denied",
+  EPERM: "operation not permitted",
+  EIO: "input/output error",
+  EMFILE: "too many open files",
+});
+
+/**
+ * A failed write as a one-line error naming the output (the temporary folder is then removed by the caller).
+ * @param {string} outDir
+ * @param {string} url
+ * @param {unknown} error
+ */
+function writeFailure(outDir, url, error) {
+  const code = error && typeof error === "object" && "code" in error ? String(error.code) : "";
+  const what = WRITE_ERRORS[code];
+  if (!what) return error;
+  return new DataError(outDir, `could not write ${url} of the tile set: ${what} (${code}); nothing was written`, {
+    cause: error,
+  });
 }
 
 /**
