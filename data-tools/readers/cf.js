@@ -54,7 +54,7 @@ export function decodingOf(attributes) {
  * @returns {Float32Array}
  */
 export function decodeToFloat32(raw, decoding) {
-  const out = raw instanceof Float32Array ? raw : new Float32Array(raw.length);
+  const out = typedArrayKind(raw) === "Float32Array" ? /** @type {Float32Array} */ (raw) : new Float32Array(raw.length);
   return /** @type {Float32Array} */ (decodeInto(out, raw, decoding));
 }
 
@@ -69,6 +69,15 @@ export function decodeToFloat64(raw, decoding) {
 }
 
 /**
+ * The typed array's class name, checked without instanceof: arrays read by the NetCDF4 worker thread
+ * are made in another realm than this module's (and test runners add more).
+ * @param {import("./types.js").TypedArray} array
+ */
+function typedArrayKind(array) {
+  return Object.prototype.toString.call(array).slice(8, -1);
+}
+
+/**
  * @param {Float32Array | Float64Array} out
  * @param {import("./types.js").TypedArray} raw
  * @param {Decoding} decoding
@@ -77,7 +86,7 @@ function decodeInto(out, raw, decoding) {
   const { missingRaw, validMinRaw, validMaxRaw, scale, offset } = decoding;
   const identity = scale === 1 && offset === 0;
   // BigInt arrays are compared as numbers: exact for every value below 2^53.
-  const isBig = raw instanceof BigInt64Array || raw instanceof BigUint64Array;
+  const isBig = typedArrayKind(raw).startsWith("Big");
   for (let index = 0; index < raw.length; index++) {
     const value = isBig ? Number(raw[index]) : /** @type {number} */ (raw[index]);
     if (value < validMinRaw || value > validMaxRaw || (missingRaw.length > 0 && missingRaw.includes(value))) {

@@ -53,6 +53,8 @@ async function completeTileSet(tilesDir) {
  * @param {{ count: number, seed: number, timeBoundMs: number }} options
  */
 export async function runFuzz(files, { count, seed, timeBoundMs }) {
+  // HDF5 loops forever on some corrupted files; the reader stops it after this long (30 s by default).
+  process.env.TYPHOON_TILES_HDF5_TIME_LIMIT_MS ??= String(Math.floor(timeBoundMs / 3));
   const work = mkdtempSync(path.join(os.tmpdir(), "typhoon-fuzz-"));
   const outcomes = {
     "inspect: described": 0,

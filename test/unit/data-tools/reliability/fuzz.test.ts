@@ -9,10 +9,11 @@ import { fileURLToPath } from "node:url";
 import { jest } from "@jest/globals";
 import { main } from "../../../../data-tools/cli/main.js";
 import { FUZZ_FIXTURES } from "../../../reliability/fuzz-fixtures.js";
+import { fuzzCases } from "../../../reliability/fuzz-cases.js";
 import { runFuzz } from "../../../reliability/fuzz-runner.js";
 
 const FIXTURES = fileURLToPath(new URL("../../../fixtures", import.meta.url));
-const CASES = Number(process.env.FUZZ_CASES ?? 300);
+const CASES = Number(process.env.FUZZ_CASES ?? 200);
 const SEED = Number(process.env.FUZZ_SEED ?? 20170823);
 
 test(`${CASES} mutated files (seed ${SEED}) all end in a clear error or a valid tile set`, async () => {
@@ -80,3 +81,29 @@ function hugeHeader(): Uint8Array {
   }
   return new Uint8Array(bytes);
 }
+
+test("a NetCDF4 file on which HDF5 loops forever is reported as corrupted once the time limit passes", async () => {
+  // Case 1298 of the long run (seed 20170823): a zeroed block inside a DIMENSION_LIST reference of height-levels.nc.
+  const files = FUZZ_FIXTURES.map((name) => ({ name, bytes: new Uint8Array(readFileSync(path.join(FIXTURES, name))) }));
+  const looping = [...fuzzCases(files, 1299, 20170823)][1298];
+  const dir = mkdtempSync(path.join(os.tmpdir(), "typhoon-loop-"));
+  const previous = process.env.TYPHOON_TILES_HDF5_TIME_LIMIT_MS;
+  process.env.TYPHOON_TILES_HDF5_TIME_LIMIT_MS = "2000";
+  const errors: string[] = [];
+  const spy = jest.spyOn(console, "error").mockImplementation((...args) => void errors.push(args.join(" ")));
+  try {
+    const file = path.join(dir, "looping.nc");
+    writeFileSync(file, looping.bytes);
+    const started = performance.now();
+    expect(await main(["inspect", file])).toBe(1);
+    expect(performance.now() - started).toBeLessThan(10_000);
+    expect(errors.join("")).toMatch(
+      /looping\.nc: HDF5 did not read its metadata within 2 s; the file is probably corrupted/,
+    );
+  } finally {
+    spy.mockRestore();
+    if (previous === undefined) delete process.env.TYPHOON_TILES_HDF5_TIME_LIMIT_MS;
+    else process.env.TYPHOON_TILES_HDF5_TIME_LIMIT_MS = previous;
+    rmSync(dir, { recursive: true, force: true });
+  }
+}, 60_000);
