@@ -31,3 +31,47 @@ export type {
   VariableRole,
   VerticalAxis,
 } from "./data/manifestTypes";
+export { TyphoonVolumePrimitive } from "./volume/TyphoonVolumePrimitive";
+export { VOLUME_DEFAULTS, INTERPOLATION_CODES } from "./volume/volumeDefaults";
+export type {
+  ClipBounds,
+  ColorStop,
+  EdgeOptions,
+  InterpolationMode,
+  OpacityStop,
+  SilhouetteOptions,
+  TyphoonVolumeOptions,
+} from "./volume/volumeDefaults";
+export type { VolumePickResult } from "./volume/volumePick";
+export { drawVolumeLegend, type VolumeLegendOptions } from "./volume/legend";
+export { buildTransferFunction } from "./volume/transferFunction";
+export {
+  renderReferenceImage,
+  marchRay,
+  type MarchSettings,
+  type RayAt,
+  type ValueSource,
+} from "./volume/cpuRayCaster";
+export type { VolumeValues } from "./volume/cpuSampling";
+export { createLayout, updateLayout, type VolumeLayout } from "./volume/volumeLayout";
+export type { Ray, ShellBox } from "./volume/shellGeometry";
+export { WindParticlePrimitive } from "./particles/WindParticlePrimitive";
+export type { ParticleSnapshot } from "./particles/WindParticlePrimitive";
+export { PARTICLE_DEFAULTS, PARTICLE_INTEGRATORS, PARTICLE_LIMITS } from "./particles/particleOptions";
+export type {
+  ParticleIntegrator,
+  ResolvedParticleOptions,
+  SpeedColorStop,
+  WindParticleOptions,
+} from "./particles/particleOptions";
+export { createSpeedLegend } from "./particles/colorRamp";
+export type { SpeedLegendOptions } from "./particles/colorRamp";
+export { COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE } from "./particles/ParticleTextures";
+export {
+  EARTH_RADIUS_M,
+  MINIMUM_COS_LATITUDE,
+  stepParticle,
+  trackParticle,
+  createIntegratorScratch,
+} from "./particles/integrators";
+export type { IntegratorScratch, ParticleDomain, WindSampler } from "./particles/integrators";

@@ -228,8 +228,8 @@ interface PrivateCesium {
   TextureMinificationFilter: { NEAREST: number; LINEAR: number };
   TextureMagnificationFilter: { NEAREST: number; LINEAR: number };
   TextureWrap: { CLAMP_TO_EDGE: number; REPEAT: number };
-  PixelFormat: { readonly RED: number };
-  PixelDatatype: { readonly HALF_FLOAT: number; readonly FLOAT: number };
+  PixelFormat: { readonly RED: number; readonly RGBA: number };
+  PixelDatatype: { readonly HALF_FLOAT: number; readonly FLOAT: number; readonly UNSIGNED_BYTE: number };
 }
 
 const privateCesium = Cesium as unknown as PrivateCesium;
@@ -252,12 +252,83 @@ export const ContextLimits = privateCesium.ContextLimits;
 export const TextureMinificationFilter = privateCesium.TextureMinificationFilter;
 export const TextureMagnificationFilter = privateCesium.TextureMagnificationFilter;
 export const TextureWrap = privateCesium.TextureWrap;
-/** Single-channel texture format (R16F / R32F with the datatypes below). */
+/** Single-channel texture format (R16F / R32F with the datatypes below) and RGBA (RGBA8 lookup tables and targets). */
 export const PixelFormat = privateCesium.PixelFormat;
-/** HALF_FLOAT (R16F, linearly filterable on WebGL2) and FLOAT (R32F, linear only with OES_texture_float_linear). */
+/** HALF_FLOAT (R16F, linearly filterable on WebGL2), FLOAT (R32F, linear only with OES_texture_float_linear), UNSIGNED_BYTE (RGBA8). */
 export const PixelDatatype = privateCesium.PixelDatatype;
 
 /** The private `scene.context`; Cesium.d.ts does not declare it. */
 export function contextOf(scene: Cesium.Scene): Context {
   return (scene as unknown as { context: Context }).context;
+}
+
+// ---------------------------------------------------------------------------
+// Particles (lib/particles/): MRT passes run once per frame, vertex arrays
+// without geometry, cached render states released, float textures read back.
+// ---------------------------------------------------------------------------
+
+/** One vertex attribute of {@link createVertexArray}. */
+export interface VertexAttributeSpec {
+  readonly index: number;
+  readonly vertexBuffer: Buffer;
+  readonly componentsPerAttribute: number;
+  readonly componentDatatype: number;
+}
+
+/** `new VertexArray({ context, attributes })`: a vertex array over buffers the caller made (no geometry, no indices). */
+export function createVertexArray(context: Context, attributes: readonly VertexAttributeSpec[]): VertexArray {
+  const VertexArrayClass = (Cesium as unknown as { VertexArray: new (options: object) => VertexArray }).VertexArray;
+  return new VertexArrayClass({ context, attributes });
+}
+
+/** Drops one reference to a render state made by `RenderState.fromCache`, freeing it with the last. */
+export function releaseRenderState(renderState: RenderState): void {
+  (Cesium as unknown as { RenderState: { removeFromCache(state: RenderState): void } }).RenderState.removeFromCache(
+    renderState,
+  );
+}
+
+/** What {@link createOncePerFrameCommand} returns: pushed onto `frameState.commandList` like a ComputeCommand. */
+export interface OncePerFrameCommand {
+  readonly pass: number;
+  /** The draws to run, in order; the owner may change the list between frames. */
+  readonly draws: DrawCommand[];
+  owner: unknown;
+  execute(computeEngine: unknown): void;
+}
+
+/**
+ * A command that Cesium runs once per frame, before the frustum loop (it sits in the COMPUTE pass), and that
+ * executes ordinary DrawCommands with their own framebuffers. ComputeCommand cannot do this: the ComputeEngine
+ * makes a single-target framebuffer per command and clears it, so multiple render targets and partial viewports
+ * are impossible through it. Cesium calls `execute(computeEngine)` on every COMPUTE-pass command; the engine
+ * holds the context the draws need.
+ */
+export function createOncePerFrameCommand(owner: unknown): OncePerFrameCommand {
+  return {
+    pass: privateCesium.Pass.COMPUTE,
+    draws: [],
+    owner,
+    execute(computeEngine: unknown): void {
+      const context = (computeEngine as { _context: unknown })._context;
+      for (const draw of this.draws) (draw as unknown as { execute(context: unknown): void }).execute(context);
+    },
+  };
+}
+
+/**
+ * Reads an RGBA32F 2D texture back to the CPU with `gl.readPixels`, row 0 first, 4 floats per texel.
+ * Performance: stalls the GPU pipeline; for tests and debugging, not per frame.
+ */
+export function readFloatTexture(context: Context, texture: Texture, result: Float32Array): Float32Array {
+  const gl = context._gl as WebGL2RenderingContext;
+  const framebuffer = gl.createFramebuffer();
+  const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
+  gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+  const glTexture = (texture as unknown as { _texture: WebGLTexture })._texture;
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, glTexture, 0);
+  gl.readPixels(0, 0, texture.width, texture.height, gl.RGBA, gl.FLOAT, result);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
+  gl.deleteFramebuffer(framebuffer);
+  return result;
 }

@@ -1,0 +1,172 @@
+// Ray-march pass: one ray per pixel from the camera through the shell segment of
+// the typhoon domain, sampled in the chosen interpolation mode, classified by the
+// transfer function and composited front to back (Eq. 2-3, with the corrected
+// alpha'_{i+1} = alpha'_i + (1 - alpha'_i) alpha_i). Stops at the globe (its depth
+// texture, else the ellipsoid). Writes premultiplied RGBA at every pixel (zero off the volume, so the offscreen
+// target of the edge pass needs no clear).
+//
+// Expects, defined before it (from lib/volume/volumeShaders.ts):
+//   INTERPOLATION_NEAREST/TRILINEAR/TRILINEAR_MANUAL/HYBRID (codes), INTERPOLATION (one of them)
+//   HEIGHT_TABLE_SIZE, TRANSFER_FUNCTION_SIZE, ELLIPSOID_* (see shell.glsl)
+//   optional SILHOUETTE; LOG_DEPTH_READ_ONLY with log depth
+// and glsl/common/shell.glsl and glsl/volume/sampling.glsl included after the uniforms below.
+
+uniform sampler3D u_volume0;
+uniform sampler3D u_volume1;
+uniform float u_timeWeight;
+uniform vec3 u_volumeSize;
+uniform sampler2D u_table;
+// (minimum value, 1 / (maximum - minimum)).
+uniform vec2 u_valueRange;
+// Drawn box: (west, south, east, north) radians and (minimum, maximum) drawn heights, metres.
+uniform vec4 u_box;
+uniform vec2 u_boxHeights;
+// Data box: (west, south, longitude span, latitude span) radians.
+uniform vec4 u_data;
+// (height scale, height offset m, first level's height m, 1 / (last - first level height)).
+uniform vec4 u_heightMap;
+uniform vec4 u_heightTable[HEIGHT_TABLE_SIZE / 4];
+// (step voxels, early termination alpha, hybrid spacing, jitter 0/1).
+uniform vec4 u_march;
+uniform float u_maximumSamples;
+// (strength, exponent).
+uniform vec2 u_silhouette;
+
+#include_shell
+#include_sampling
+
+float heightTableAt(int i) {
+    return u_heightTable[i / 4][i - 4 * (i / 4)];
+}
+
+// Texture coordinates of a world point: longitude/latitude from the cell edges, height
+// through the table (data heights are irregular).
+vec3 volumeCoordinates(vec3 positionWC) {
+    vec3 g = shellGeodetic(positionWC);
+    float u = shellLongitudeOffset(g.x, u_data.x, u_data.z) / u_data.z;
+    float v = (g.y - u_data.y) / u_data.w;
+    float dataHeightM = (g.z - u_heightMap.y) / u_heightMap.x;
+    float x = clamp((dataHeightM - u_heightMap.z) * u_heightMap.w, 0.0, 1.0) * float(HEIGHT_TABLE_SIZE - 1);
+    int i = min(HEIGHT_TABLE_SIZE - 2, int(floor(x)));
+    float level = mix(heightTableAt(i), heightTableAt(i + 1), x - float(i));
+    return vec3(u, v, (level + 0.5) / u_volumeSize.z);
+}
+
+float volumeValue(vec3 positionWC, bool nearest) {
+    vec3 uvw = volumeCoordinates(positionWC);
+#if INTERPOLATION == INTERPOLATION_TRILINEAR
+    return sampleHardware(uvw);
+#else
+    return nearest ? sampleNearest(uvw) : sampleManual(uvw);
+#endif
+}
+
+bool isMissing(float value) {
+    // NaN fails every comparison; written so that no compiler folds it away.
+    return !(abs(value) < 3.0e38);
+}
+
+// Distance along the ray to the globe: its depth texture where the globe is in this
+// frustum, and the ellipsoid (drawn height of data height 0) as the fallback.
+float globeDistance(vec3 originWC, vec3 directionWC, vec3 originEC, vec3 directionEC) {
+    float t = shellEllipsoidFirstHit(originWC, directionWC, u_heightMap.y);
+    if (t < 0.0) t = 1.0e30;
+    vec2 screen = (gl_FragCoord.xy - czm_viewport.xy) / czm_viewport.zw;
+    float depth = czm_unpackDepth(texture(czm_globeDepthTexture, screen));
+    if (depth > 0.0 && depth < 1.0) {
+        vec4 globeEC = czm_windowToEyeCoordinates(gl_FragCoord.xy, depth);
+        globeEC /= globeEC.w;
+        t = min(t, dot(globeEC.xyz - originEC, directionEC));
+    }
+    return t;
+}
+
+vec4 classify(float value, float stepVoxels) {
+    float x = clamp((value - u_valueRange.x) * u_valueRange.y, 0.0, 1.0);
+    float size = float(TRANSFER_FUNCTION_SIZE);
+    vec4 tf = texture(u_table, vec2((x * (size - 1.0) + 0.5) / size, 0.5));
+    // Table opacity is per voxel; a step of stepVoxels voxels lets through (1 - a)^stepVoxels.
+    float alpha = 1.0 - pow(max(1.0 - tf.a, 0.0), stepVoxels);
+    return vec4(tf.rgb, alpha);
+}
+
+#ifdef SILHOUETTE
+// Darkens and thickens samples whose gradient lies across the ray (Ebert-Rheingans style).
+vec4 silhouette(vec4 sampleColor, vec3 positionWC, vec3 directionWC, float epsilonM) {
+    vec3 g = vec3(
+        sampleHardware(volumeCoordinates(positionWC + vec3(epsilonM, 0.0, 0.0))) - sampleHardware(volumeCoordinates(positionWC - vec3(epsilonM, 0.0, 0.0))),
+        sampleHardware(volumeCoordinates(positionWC + vec3(0.0, epsilonM, 0.0))) - sampleHardware(volumeCoordinates(positionWC - vec3(0.0, epsilonM, 0.0))),
+        sampleHardware(volumeCoordinates(positionWC + vec3(0.0, 0.0, epsilonM))) - sampleHardware(volumeCoordinates(positionWC - vec3(0.0, 0.0, epsilonM))));
+    float len = length(g);
+    if (!(len > 0.0)) return sampleColor;
+    float s = pow(1.0 - abs(dot(g / len, directionWC)), u_silhouette.y) * u_silhouette.x;
+    return vec4(sampleColor.rgb * (1.0 - s), min(1.0, sampleColor.a * (1.0 + 4.0 * s)));
+}
+#endif
+
+void main() {
+    vec4 nearEC = czm_windowToEyeCoordinates(vec4(gl_FragCoord.xy, 0.0, 1.0));
+    nearEC /= nearEC.w;
+    vec3 originEC = czm_orthographicIn3D == 1.0 ? vec3(nearEC.xy, 0.0) : vec3(0.0);
+    vec3 directionEC = czm_orthographicIn3D == 1.0 ? vec3(0.0, 0.0, -1.0) : normalize(nearEC.xyz);
+    vec3 originWC = (czm_inverseView * vec4(originEC, 1.0)).xyz;
+    vec3 directionWC = normalize(czm_inverseViewRotation * directionEC);
+
+    vec2 interval;
+    if (!shellInterval(originWC, directionWC, u_box, u_boxHeights, interval)) {
+        out_FragColor = vec4(0.0);
+        return;
+    }
+    float tEnter = interval.x;
+    float tExit = min(interval.y, globeDistance(originWC, directionWC, originEC, directionEC));
+    if (!(tExit > tEnter)) {
+        out_FragColor = vec4(0.0);
+        return;
+    }
+
+    // Samples follow the ray's length in voxels of the level shown.
+    vec3 a = volumeCoordinates(originWC + tEnter * directionWC) * u_volumeSize;
+    vec3 b = volumeCoordinates(originWC + tExit * directionWC) * u_volumeSize;
+    float voxels = length(b - a);
+    int count = int(clamp(ceil(voxels / u_march.x), 1.0, u_maximumSamples));
+    float dt = (tExit - tEnter) / float(count);
+    float stepVoxels = voxels / float(count);
+    // Interleaved gradient noise: a per-pixel offset in [0, 1) of a step.
+    float offset = u_march.w > 0.5 ? fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715)))) : 0.5;
+
+    int spacing = int(u_march.z);
+    float anchorT0 = 0.0;
+    float anchorV0 = 0.0;
+    float anchorT1 = 0.0;
+    float anchorV1 = 0.0;
+    vec4 accumulated = vec4(0.0);
+    for (int i = 0; i < count; i++) {
+        float t = tEnter + (float(i) + offset) * dt;
+        vec3 positionWC = originWC + t * directionWC;
+#if INTERPOLATION == INTERPOLATION_HYBRID
+        // Eq. 9: trilinear at every s-th sample and at the exit, linear in between.
+        if (i - spacing * (i / spacing) == 0) {
+            // The previous anchor's far end is this sample: carry it, so each anchor costs one trilinear read.
+            anchorV0 = i == 0 ? volumeValue(positionWC, false) : anchorV1;
+            anchorT0 = t;
+            anchorT1 = i + spacing < count ? tEnter + (float(i + spacing) + offset) * dt : tExit;
+            anchorV1 = volumeValue(originWC + anchorT1 * directionWC, false);
+        }
+        float span = anchorT1 - anchorT0;
+        float value = span > 0.0 ? anchorV0 + (anchorV1 - anchorV0) * (t - anchorT0) / span : anchorV0;
+#elif INTERPOLATION == INTERPOLATION_NEAREST
+        float value = volumeValue(positionWC, true);
+#else
+        float value = volumeValue(positionWC, false);
+#endif
+        if (isMissing(value)) continue;
+        vec4 sampleColor = classify(value, stepVoxels);
+#ifdef SILHOUETTE
+        sampleColor = silhouette(sampleColor, positionWC, directionWC, dt);
+#endif
+        float weight = (1.0 - accumulated.a) * sampleColor.a;
+        accumulated += vec4(sampleColor.rgb * weight, weight);
+        if (accumulated.a >= u_march.y) break;
+    }
+    out_FragColor = accumulated;
+}

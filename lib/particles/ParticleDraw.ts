@@ -1,0 +1,205 @@
+import {
+  BlendingState,
+  BoundingSphere,
+  Cartesian2,
+  Cartesian3,
+  ComponentDatatype,
+  DepthFunction,
+  PixelDatatype,
+  PixelFormat,
+  PrimitiveType,
+} from "cesium";
+import {
+  Buffer,
+  BufferUsage,
+  DrawCommand,
+  Pass,
+  RenderState,
+  Sampler,
+  ShaderProgram,
+  Texture,
+  TextureMagnificationFilter,
+  TextureMinificationFilter,
+  TextureWrap,
+  createVertexArray,
+  releaseRenderState,
+  type Context,
+  type DrawCommand as DrawCommandType,
+  type RenderState as RenderStateType,
+  type ShaderProgram as ShaderProgramType,
+  type Texture as TextureType,
+  type VertexArray,
+} from "../cesium/private";
+import type { VolumeBounds } from "../field/fieldTypes";
+import drawFrag from "../../glsl/particles/draw.frag.glsl";
+import drawVert from "../../glsl/particles/draw.vert.glsl";
+import { RAMP_TEXELS, rampToRgba } from "./colorRamp";
+import type { SpeedColorStop } from "./particleOptions";
+import type { ParticleTextures } from "./ParticleTextures";
+
+/** Quads per trail segment with Bézier smoothing on. */
+export const SMOOTH_SUBDIVISIONS = 4;
+
+/** Two triangles of a quad: (end 0/1, side −1/+1) per vertex. */
+const CORNERS = new Float32Array([0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1]);
+
+/** The draw pass's uniform values, set by the primitive. */
+export class DrawParameters {
+  widthPx = 1;
+  headLengthPx = 3;
+  opacity = 1;
+  heightExaggeration = 1;
+  headSlot = 0;
+  readonly speedRangeMps = new Cartesian2(0, 1);
+}
+
+/**
+ * The particles' one draw (heads and trails in one instanced DrawCommand), in Pass.OPAQUE after the globe with
+ * an ordinary depth test and no depth write. It is the single place that decides where particles are drawn,
+ * so a later fusion pass can redirect it.
+ */
+export class ParticleDraw {
+  readonly params = new DrawParameters();
+  readonly command: DrawCommandType;
+  private program: ShaderProgramType | undefined;
+  private builtTrailLength = 0;
+  private builtSmooth = false;
+  private vertexArray: VertexArray | undefined;
+  private rampTexture: TextureType | undefined;
+  private readonly rampTexels = new Uint8Array(RAMP_TEXELS * 4);
+  private renderState: RenderStateType | undefined;
+  private textures: ParticleTextures | undefined;
+  private readonly boundingSphere = new BoundingSphere();
+  private boundsSeen: VolumeBounds | undefined;
+  private exaggerationSeen = Number.NaN;
+
+  constructor(owner: unknown) {
+    const p = this.params;
+    const t = () => this.textures;
+    this.command = new DrawCommand({
+      owner,
+      pass: Pass.OPAQUE,
+      primitiveType: PrimitiveType.TRIANGLES,
+      count: 6,
+      boundingVolume: this.boundingSphere,
+      cull: true,
+      uniformMap: {
+        u_position: () => t()?.read.position,
+        u_velocity: () => t()?.read.velocity,
+        u_state: () => t()?.read.state,
+        u_trail: () => t()?.trail,
+        u_colorRamp: () => this.rampTexture,
+        u_speedRangeMps: () => p.speedRangeMps,
+        u_textureWidth: () => t()?.width ?? 1,
+        u_textureHeight: () => t()?.height ?? 1,
+        u_headSlot: () => p.headSlot,
+        u_widthPx: () => p.widthPx,
+        u_headLengthPx: () => p.headLengthPx,
+        u_opacity: () => p.opacity,
+        u_heightExaggeration: () => p.heightExaggeration,
+      },
+    });
+  }
+
+  /** Uploads a new colour ramp (RAMP_TEXELS texels). Performance: one 1 KiB upload; no new texture. */
+  setColorRamp(context: Context, stops: readonly SpeedColorStop[]): void {
+    const { minimumMps, maximumMps } = rampToRgba(stops, this.rampTexels);
+    this.params.speedRangeMps.x = minimumMps;
+    this.params.speedRangeMps.y = maximumMps;
+    const source = { width: RAMP_TEXELS, height: 1, arrayBufferView: this.rampTexels };
+    if (this.rampTexture === undefined) {
+      this.rampTexture = new Texture({
+        context,
+        width: RAMP_TEXELS,
+        height: 1,
+        pixelFormat: PixelFormat.RGBA,
+        pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
+        sampler: new Sampler({
+          wrapS: TextureWrap.CLAMP_TO_EDGE,
+          wrapT: TextureWrap.CLAMP_TO_EDGE,
+          minificationFilter: TextureMinificationFilter.LINEAR,
+          magnificationFilter: TextureMagnificationFilter.LINEAR,
+        }),
+        flipY: false,
+        source,
+      });
+    } else {
+      this.rampTexture.copyFrom({ source });
+    }
+  }
+
+  /**
+   * Makes the command ready to draw `count` particles from `textures`. Performance: compiles the draw shader
+   * only when the trail length or smoothing changed; otherwise sets a few fields.
+   */
+  prepare(context: Context, textures: ParticleTextures, count: number, smooth: boolean, bounds: VolumeBounds): void {
+    this.textures = textures;
+    const subdivisions = smooth ? SMOOTH_SUBDIVISIONS : 1;
+    const stale = textures.trailLength !== this.builtTrailLength || smooth !== this.builtSmooth;
+    if (stale || this.program === undefined) {
+      this.program?.destroy();
+      this.program = ShaderProgram.fromCache({
+        context,
+        vertexShaderSource: `#define TRAIL_LENGTH ${textures.trailLength}\n#define SUBDIVISIONS ${subdivisions}\n${
+          smooth ? "#define SMOOTH_TRAILS\n" : ""
+        }${drawVert}`,
+        fragmentShaderSource: drawFrag,
+        attributeLocations: { a_corner: 0 },
+      });
+      this.builtTrailLength = textures.trailLength;
+      this.builtSmooth = smooth;
+    }
+    if (this.vertexArray === undefined) {
+      const corners = Buffer.createVertexBuffer({ context, typedArray: CORNERS, usage: BufferUsage.STATIC_DRAW });
+      this.vertexArray = createVertexArray(context, [
+        { index: 0, vertexBuffer: corners, componentsPerAttribute: 2, componentDatatype: ComponentDatatype.FLOAT },
+      ]);
+    }
+    this.renderState ??= RenderState.fromCache({
+      depthTest: { enabled: true, func: DepthFunction.LESS_OR_EQUAL },
+      depthMask: false,
+      blending: BlendingState.ALPHA_BLEND,
+    });
+    this.updateBoundingSphere(bounds);
+    const command = this.command;
+    command.shaderProgram = this.program;
+    command.vertexArray = this.vertexArray;
+    command.renderState = this.renderState;
+    command.instanceCount = count * (1 + textures.trailLength * subdivisions);
+  }
+
+  private updateBoundingSphere(bounds: VolumeBounds): void {
+    const exaggeration = this.params.heightExaggeration;
+    if (bounds === this.boundsSeen && exaggeration === this.exaggerationSeen) return;
+    this.boundsSeen = bounds;
+    this.exaggerationSeen = exaggeration;
+    const points: Cartesian3[] = [];
+    for (const lon of [bounds.west, (bounds.west + bounds.east) / 2, bounds.east]) {
+      for (const lat of [bounds.south, (bounds.south + bounds.north) / 2, bounds.north]) {
+        for (const h of [bounds.minimumHeightM, bounds.maximumHeightM]) {
+          points.push(Cartesian3.fromDegrees(lon, lat, h * exaggeration));
+        }
+      }
+    }
+    BoundingSphere.fromPoints(points, this.boundingSphere);
+  }
+
+  /** Forgets the textures before they are destroyed. */
+  forgetTextures(): void {
+    this.textures = undefined;
+  }
+
+  /** Frees the program, vertex array, buffer, ramp texture and render state. */
+  destroy(): void {
+    this.program?.destroy();
+    // The vertex array destroys its buffer (Cesium's vertexArrayDestroyable).
+    this.vertexArray?.destroy();
+    this.rampTexture?.destroy();
+    if (this.renderState !== undefined) releaseRenderState(this.renderState);
+    this.program = undefined;
+    this.vertexArray = undefined;
+    this.rampTexture = undefined;
+    this.renderState = undefined;
+    this.textures = undefined;
+  }
+}

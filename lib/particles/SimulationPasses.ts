@@ -1,0 +1,233 @@
+import { BoundingRectangle, Cartesian2, Cartesian4 } from "cesium";
+import {
+  DrawCommand,
+  RenderState,
+  ShaderProgram,
+  ShaderSource,
+  releaseRenderState,
+  type Context,
+  type DrawCommand as DrawCommandType,
+  type RenderState as RenderStateType,
+  type ShaderProgram as ShaderProgramType,
+  type Texture,
+  type Texture3D,
+} from "../cesium/private";
+import eulerChunk from "../../glsl/particles/euler.chunk.glsl";
+import quadVert from "../../glsl/particles/quad.vert.glsl";
+import randomChunk from "../../glsl/particles/random.chunk.glsl";
+import rk2Chunk from "../../glsl/particles/rk2.chunk.glsl";
+import rk4Chunk from "../../glsl/particles/rk4.chunk.glsl";
+import trailFrag from "../../glsl/particles/trail.frag.glsl";
+import updateFrag from "../../glsl/particles/update.frag.glsl";
+import windChunk from "../../glsl/particles/wind.chunk.glsl";
+import type { ParticleIntegrator } from "./particleOptions";
+import { PARTICLE_LIMITS } from "./particleOptions";
+import type { ParticleTextures, StateSet } from "./ParticleTextures";
+
+const INTEGRATOR_CHUNKS: Record<ParticleIntegrator, string> = { euler: eulerChunk, rk2: rk2Chunk, rk4: rk4Chunk };
+
+/** Places tried per respawn before a particle waits (unplaced) for the next step. */
+const SPAWN_ATTEMPTS = 4;
+
+/** Cesium's viewport quad vertex array binds these. */
+const QUAD_ATTRIBUTES = { position: 0, textureCoordinates: 1 };
+
+/** What changes the update shader's text; a change rebuilds it. */
+export interface UpdateShaderKey {
+  readonly heightCount: number;
+  readonly integrator: ParticleIntegrator;
+  readonly verticalMotion: boolean;
+}
+
+/** The update pass's uniform values, set by the primitive before each step. */
+export class StepParameters {
+  dtS = 0;
+  weight0 = 0;
+  weightPerS = 0;
+  step = 1;
+  seed = 1;
+  reset = 1;
+  dropChance = 0;
+  readonly lifetimeRangeS = new Cartesian2(1, 1);
+  readonly spawnRectDeg = new Cartesian4();
+  readonly boundsDeg = new Cartesian4();
+  periodic = 0;
+  readonly spawnHeightsM: number[] = new Array<number>(PARTICLE_LIMITS.maximumLevels).fill(0);
+  spawnHeightCount = 1;
+  heightsM: number[] = [0];
+  u0: Texture3D | undefined;
+  u1: Texture3D | undefined;
+  v0: Texture3D | undefined;
+  v1: Texture3D | undefined;
+  w0: Texture3D | undefined;
+  w1: Texture3D | undefined;
+}
+
+/**
+ * The two simulation passes as DrawCommands with their own framebuffers: the update pass (three render targets,
+ * Fig. 11) and the trail pass (one block of the trail ring buffer). Programs are rebuilt only when
+ * {@link UpdateShaderKey} changes; render states only when the texture size or trail length does.
+ */
+export class SimulationPasses {
+  readonly params = new StepParameters();
+  readonly updateCommand: DrawCommandType;
+  readonly trailCommand: DrawCommandType;
+  private updateProgram: ShaderProgramType | undefined;
+  private trailProgram: ShaderProgramType | undefined;
+  private readonly builtKey = { heightCount: 0, integrator: "", verticalMotion: false };
+  private updateRenderState: RenderStateType | undefined;
+  private trailRenderStates: RenderStateType[] = [];
+  private readonly builtSize = { width: 0, height: 0, trailLength: 0 };
+  /** The set the update pass reads, fixed when the step is queued (the swap happens before it runs). */
+  private source: StateSet | undefined;
+  /** The set the trail pass copies from: the one the update pass writes. */
+  private copied: StateSet | undefined;
+  private trailSlotOffset = 0;
+  private textureWidth = 1;
+
+  constructor(owner: unknown) {
+    const p = this.params;
+    const tex = (get: () => Texture | Texture3D | undefined) => get as () => unknown;
+    this.updateCommand = new DrawCommand({
+      owner,
+      uniformMap: {
+        u_positionRead: tex(() => this.source?.position),
+        u_velocityRead: tex(() => this.source?.velocity),
+        u_stateRead: tex(() => this.source?.state),
+        u_u0: tex(() => p.u0),
+        u_u1: tex(() => p.u1),
+        u_v0: tex(() => p.v0),
+        u_v1: tex(() => p.v1),
+        u_w0: tex(() => p.w0),
+        u_w1: tex(() => p.w1),
+        u_dtS: () => p.dtS,
+        u_weight0: () => p.weight0,
+        u_weightPerS: () => p.weightPerS,
+        u_step: () => p.step,
+        u_seed: () => p.seed,
+        u_reset: () => p.reset,
+        u_lifetimeRangeS: () => p.lifetimeRangeS,
+        u_dropChance: () => p.dropChance,
+        u_spawnRectDeg: () => p.spawnRectDeg,
+        u_spawnHeightsM: () => p.spawnHeightsM,
+        u_spawnHeightCount: () => p.spawnHeightCount,
+        u_boundsDeg: () => p.boundsDeg,
+        u_periodic: () => p.periodic,
+        u_heightsM: () => p.heightsM,
+        u_textureWidth: () => this.textureWidth,
+      },
+    });
+    this.trailCommand = new DrawCommand({
+      owner,
+      uniformMap: {
+        u_position: tex(() => this.copied?.position),
+        u_state: tex(() => this.copied?.state),
+        u_slotOffset: () => this.trailSlotOffset,
+      },
+    });
+  }
+
+  /**
+   * Builds what is missing or stale for `textures` and `key`. Performance: compiles the update shader only when
+   * the key changed; makes trailLength + 1 render states only when the sizes changed.
+   */
+  ensure(context: Context, textures: ParticleTextures, key: UpdateShaderKey): void {
+    const built = this.builtKey;
+    const stale =
+      built.heightCount !== key.heightCount ||
+      built.integrator !== key.integrator ||
+      built.verticalMotion !== key.verticalMotion;
+    if (stale || this.updateProgram === undefined) {
+      this.updateProgram?.destroy();
+      this.updateProgram = ShaderProgram.fromCache({
+        context,
+        vertexShaderSource: quadVert,
+        fragmentShaderSource: new ShaderSource({
+          defines: [
+            `HEIGHT_COUNT ${key.heightCount}`,
+            `MAXIMUM_SPAWN_LEVELS ${PARTICLE_LIMITS.maximumLevels}`,
+            `SPAWN_ATTEMPTS ${SPAWN_ATTEMPTS}`,
+            ...(key.verticalMotion ? ["VERTICAL_MOTION"] : []),
+          ],
+          sources: [randomChunk, windChunk, INTEGRATOR_CHUNKS[key.integrator], updateFrag],
+        }),
+        attributeLocations: QUAD_ATTRIBUTES,
+      });
+      built.heightCount = key.heightCount;
+      built.integrator = key.integrator;
+      built.verticalMotion = key.verticalMotion;
+      this.updateCommand.shaderProgram = this.updateProgram;
+    }
+    this.trailProgram ??= ShaderProgram.fromCache({
+      context,
+      vertexShaderSource: quadVert,
+      fragmentShaderSource: trailFrag,
+      attributeLocations: QUAD_ATTRIBUTES,
+    });
+    this.trailCommand.shaderProgram = this.trailProgram;
+    this.ensureRenderStates(textures);
+    const quad = context.getViewportQuadVertexArray();
+    this.updateCommand.vertexArray = quad;
+    this.trailCommand.vertexArray = quad;
+  }
+
+  private ensureRenderStates(textures: ParticleTextures): void {
+    const { width, height, trailLength } = textures;
+    const built = this.builtSize;
+    if (built.width === width && built.height === height && built.trailLength === trailLength) return;
+    this.releaseRenderStates();
+    built.width = width;
+    built.height = height;
+    built.trailLength = trailLength;
+    this.textureWidth = width;
+    this.updateRenderState = RenderState.fromCache({ viewport: new BoundingRectangle(0, 0, width, height) });
+    for (let slot = 0; slot < trailLength; slot++) {
+      this.trailRenderStates.push(
+        RenderState.fromCache({ viewport: new BoundingRectangle(0, slot * height, width, height) }),
+      );
+    }
+    this.updateCommand.renderState = this.updateRenderState;
+  }
+
+  /** Points the update pass from `textures.read` to `textures.write`; the caller swaps right after. */
+  queueStep(textures: ParticleTextures): DrawCommandType {
+    this.source = textures.read;
+    this.updateCommand.framebuffer = textures.write.framebuffer;
+    return this.updateCommand;
+  }
+
+  /** Points the trail pass at `slot`, copying from the set the queued step writes (`textures.read` after the swap). */
+  queueTrail(textures: ParticleTextures, slot: number): DrawCommandType {
+    this.copied = textures.read;
+    this.trailSlotOffset = slot * textures.height;
+    this.trailCommand.renderState = this.trailRenderStates[slot];
+    this.trailCommand.framebuffer = textures.trailFramebuffer;
+    return this.trailCommand;
+  }
+
+  /** Drops references to textures that are about to be destroyed (a count or trail change). */
+  forgetTextures(): void {
+    this.source = undefined;
+    this.copied = undefined;
+    this.updateCommand.framebuffer = undefined;
+    this.trailCommand.framebuffer = undefined;
+  }
+
+  private releaseRenderStates(): void {
+    if (this.updateRenderState !== undefined) releaseRenderState(this.updateRenderState);
+    for (const state of this.trailRenderStates) releaseRenderState(state);
+    this.updateRenderState = undefined;
+    this.trailRenderStates = [];
+    this.builtSize.width = 0;
+  }
+
+  /** Frees the programs and render states. */
+  destroy(): void {
+    this.updateProgram?.destroy();
+    this.trailProgram?.destroy();
+    this.updateProgram = undefined;
+    this.trailProgram = undefined;
+    this.releaseRenderStates();
+    this.forgetTextures();
+  }
+}

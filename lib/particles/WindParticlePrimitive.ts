@@ -1,0 +1,299 @@
+import { DeveloperError, RuntimeError } from "cesium";
+import { createOncePerFrameCommand, readFloatTexture, type Context, type FrameState } from "../cesium/private";
+import { assertWebGL2 } from "../cesium/webgl2";
+import { toTimeMs } from "../field/fieldTime";
+import type { TyphoonField } from "../field/TyphoonField";
+import { boundsInto, frameWindInto, spawnRectangleInto, windVariablesOf, type FrameWind } from "./fieldWind";
+import { checkOption, resolveOptions, type ResolvedParticleOptions, type WindParticleOptions } from "./particleOptions";
+import { ParticleDraw } from "./ParticleDraw";
+import { COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE, ParticleTextures } from "./ParticleTextures";
+import { SimulationClock, type FrameStep } from "./simulationClock";
+import { SimulationPasses, type UpdateShaderKey } from "./SimulationPasses";
+
+/** Birth stamps are float32 in the shaders: the step counter wraps below 2^24 to stay exact. */
+const STEP_WRAP = 2 ** 24 - 2;
+
+/** What {@link WindParticlePrimitive.readParticles} returns: the current state textures, 4 floats per particle. */
+export interface ParticleSnapshot {
+  readonly count: number;
+  /** Longitude °, latitude °, height m, 1. */
+  readonly position: Float32Array;
+  /** u, v, w m/s, horizontal speed m/s. */
+  readonly velocity: Float32Array;
+  /** Age s, lifetime s, birth step, alive 1 / unplaced 0. */
+  readonly state: Float32Array;
+  /** Steps simulated so far. */
+  readonly step: number;
+}
+
+/**
+ * GPU wind particles for CesiumJS (the paper's section 3.2): particles tracked through a {@link TyphoonField} by
+ * float32 ping-pong textures updated in GPU passes, drawn as oriented heads with trails of stored positions,
+ * coloured by speed.
+ *
+ * @example
+ * const field = await TyphoonField.fromUrl("tiles/manifest.json");
+ * const particles = viewer.scene.primitives.add(new WindParticlePrimitive({ field, count: 8192, integrator: "rk4" }));
+ * particles.setOptions({ widthPx: 2, trailLength: 24 });
+ *
+ * Performance: per frame one update pass (one texel per particle, see docs/particles.md for the texture fetches
+ * of each integrator), a trail copy every `trailIntervalS`, and one instanced draw of
+ * count × (1 + trailLength) quads (× 4 trail quads with `smoothTrails`). No allocation per frame.
+ */
+export class WindParticlePrimitive {
+  /** The field the particles move through. */
+  readonly field: TyphoonField;
+  private opts: ResolvedParticleOptions;
+  private readonly names: ReturnType<typeof windVariablesOf>;
+  private textures: ParticleTextures | undefined;
+  private readonly passes: SimulationPasses;
+  private readonly draw: ParticleDraw;
+  private readonly clock = new SimulationClock();
+  private readonly frameCommand = createOncePerFrameCommand(this);
+  private readonly shaderKey: { -readonly [K in keyof UpdateShaderKey]: UpdateShaderKey[K] } = {
+    heightCount: 0,
+    integrator: "rk2",
+    verticalMotion: false,
+  };
+  private readonly wind: FrameWind = { u: undefined, v: undefined, w: undefined, weightPerS: 0 };
+  private context: Context | undefined;
+  private stepCounter = 0;
+  private needsReset = true;
+  private rampDirty = true;
+  private trailElapsedS = 0;
+  private headSlot = 0;
+  /** True while the particles move or wait for the field's first textures: frames are wanted. */
+  private wantsFrames = false;
+  private readonly requestNextFrame = (): boolean => this.wantsFrames && this.opts.requestRenderWhileAnimating;
+  private destroyed = false;
+
+  /**
+   * @param options - `field` is required; every other option defaults to {@link PARTICLE_DEFAULTS}.
+   * @throws DeveloperError for a field without u and v, or an invalid option (naming it, what was expected, what came).
+   * WebGL2 and float render targets are checked on the first frame (a RuntimeError saying which is missing).
+   */
+  constructor(options: WindParticleOptions) {
+    if (options === undefined || options === null || typeof options.field?.getVolumeTextures !== "function") {
+      throw new DeveloperError("WindParticlePrimitive: options.field must be a TyphoonField.");
+    }
+    this.field = options.field;
+    this.names = windVariablesOf(options.field);
+    this.opts = resolveOptions(options, options.field.grid.heights.length);
+    this.passes = new SimulationPasses(this);
+    this.draw = new ParticleDraw(this);
+  }
+
+  /** Whether the particles are simulated and drawn. While false nothing advances. Default true. */
+  get show(): boolean {
+    return this.opts.show;
+  }
+
+  set show(value: boolean) {
+    this.setOptions({ show: value });
+  }
+
+  /** The options in effect (a frozen copy). */
+  get options(): Readonly<ResolvedParticleOptions> {
+    return Object.freeze({ ...this.opts });
+  }
+
+  /** Steps simulated so far (0 until the field's first textures arrive). */
+  get stepCount(): number {
+    return this.stepCounter;
+  }
+
+  /**
+   * Changes options at run time. Each is checked as in the constructor. Only what depends on a changed option
+   * is rebuilt: `count` and `trailLength` reallocate the particle textures (freeing the old ones at once) and
+   * respawn; `seed` and `levels` respawn; `integrator`, `verticalMotion` and `smoothTrails` recompile one shader
+   * on the next frame; `colorRamp` re-uploads 1 KiB; the rest are uniforms.
+   */
+  setOptions(options: Partial<Omit<WindParticleOptions, "field">>): void {
+    this.checkNotDestroyed("setOptions");
+    const heightCount = this.field.grid.heights.length;
+    const next = { ...this.opts };
+    for (const [key, value] of Object.entries(options)) {
+      if (value === undefined) continue;
+      const name = key as keyof ResolvedParticleOptions;
+      (next as Record<string, unknown>)[name] = checkOption(name, value as never, heightCount);
+    }
+    const changed = (name: keyof ResolvedParticleOptions): boolean => next[name] !== this.opts[name];
+    if (changed("count") || changed("trailLength")) this.freeTextures();
+    if (changed("seed") || changed("levels")) this.needsReset = true;
+    if (changed("colorRamp")) this.rampDirty = true;
+    if (changed("show") && next.show) this.clock.restart();
+    this.opts = next;
+  }
+
+  /**
+   * Called by Cesium each frame. Advances the simulation once per frame, in render passes only (not in pick
+   * passes), and not at all while `show` is false; then queues the draw.
+   * @throws RuntimeError without WebGL2 or float render targets (EXT_color_buffer_float).
+   */
+  update(frameState: unknown): void {
+    this.checkNotDestroyed("update");
+    const fs = frameState as FrameState;
+    if (!this.opts.show || !fs.passes.render) return;
+    const context = fs.context;
+    if (this.context !== context) this.checkContext(context);
+    const withW = this.opts.verticalMotion && this.names.w !== undefined;
+    const timeMs = toTimeMs(fs.time, "frameState.time");
+    const step = this.clock.advance(fs.frameNumber, timeMs, this.opts.wallClockMs(), this.opts);
+    // A step that follows the clock samples the field from the step's start: the bracketing pair and weight of
+    // [start, end] (at the end of the time range the field would already report the last step alone).
+    const startMs = step !== undefined && step.followsClock ? timeMs - step.dtS * 1000 : timeMs;
+    if (!frameWindInto(this.field, fs, this.names, withW, startMs, this.wind)) {
+      // Nothing to step through yet: the first frame with data starts from rest instead of jumping. In
+      // requestRenderMode nothing else would render again when the field's tiles arrive, so ask for frames.
+      this.clock.restart();
+      this.wantsFrames = true;
+      fs.afterRender.push(this.requestNextFrame);
+      return;
+    }
+    const textures = this.ensureResources(context, withW);
+    if (step !== undefined) this.queueStep(fs, textures, step);
+    this.queueDraw(fs, context, textures);
+    if (this.wantsFrames && this.opts.requestRenderWhileAnimating) fs.afterRender.push(this.requestNextFrame);
+  }
+
+  private checkContext(context: Context): void {
+    assertWebGL2(context, "WindParticlePrimitive");
+    if (!context.colorBufferFloat) throw new RuntimeError(COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE);
+    if (this.context !== undefined) this.releaseGpu();
+    this.context = context;
+  }
+
+  private ensureResources(context: Context, withW: boolean): ParticleTextures {
+    if (this.textures === undefined) {
+      this.textures = new ParticleTextures(context, this.opts.count, this.opts.trailLength);
+      this.needsReset = true;
+    }
+    const key = this.shaderKey;
+    key.heightCount = this.field.grid.heights.length;
+    key.integrator = this.opts.integrator;
+    key.verticalMotion = withW;
+    this.passes.ensure(context, this.textures, key);
+    if (this.rampDirty) {
+      this.draw.setColorRamp(context, this.opts.colorRamp);
+      this.rampDirty = false;
+    }
+    return this.textures;
+  }
+
+  /** Fills the step's uniforms and queues the update pass (and the trail pass when a point is due). */
+  private queueStep(fs: FrameState, textures: ParticleTextures, step: FrameStep): void {
+    if (step.reset) this.needsReset = true;
+    this.wantsFrames = step.dtS > 0 || this.opts.speedFactor > 0;
+    if (step.dtS <= 0 && !this.needsReset) return;
+    this.fillStepParameters(fs, step);
+    const draws = this.frameCommand.draws;
+    draws.length = 0;
+    draws.push(this.passes.queueStep(textures));
+    textures.swap();
+    this.trailElapsedS += step.dtS;
+    const interval = this.opts.trailIntervalS;
+    if (this.needsReset || this.trailElapsedS >= interval) {
+      this.trailElapsedS = this.needsReset || this.trailElapsedS >= 2 * interval ? 0 : this.trailElapsedS - interval;
+      this.headSlot = (this.headSlot + 1) % textures.trailLength;
+      draws.push(this.passes.queueTrail(textures, this.headSlot));
+    }
+    this.needsReset = false;
+    fs.commandList.push(this.frameCommand as never);
+  }
+
+  private fillStepParameters(fs: FrameState, step: FrameStep): void {
+    const p = this.passes.params;
+    const wind = this.wind;
+    const u = wind.u!;
+    const opts = this.opts;
+    this.stepCounter = (this.stepCounter % STEP_WRAP) + 1;
+    p.step = this.stepCounter;
+    p.dtS = step.dtS;
+    p.weightPerS = step.followsClock ? wind.weightPerS : 0;
+    p.weight0 = u.weight;
+    p.seed = opts.seed;
+    p.reset = this.needsReset ? 1 : 0;
+    p.lifetimeRangeS.x = opts.lifetimeRangeS[0];
+    p.lifetimeRangeS.y = opts.lifetimeRangeS[1];
+    p.dropChance = 1 - Math.exp((-opts.dropRatePerHour * step.dtS) / 3600);
+    boundsInto(u.bounds, p.boundsDeg);
+    spawnRectangleInto(fs, u.bounds, p.spawnRectDeg);
+    p.periodic = u.bounds.east - u.bounds.west >= 359.999 ? 1 : 0;
+    const heights = this.field.grid.heights;
+    p.heightsM = heights as number[];
+    for (let i = 0; i < opts.levels.length; i++) p.spawnHeightsM[i] = heights[opts.levels[i]];
+    p.spawnHeightCount = opts.levels.length;
+    p.u0 = u.texture0;
+    p.u1 = u.texture1;
+    p.v0 = wind.v!.texture0;
+    p.v1 = wind.v!.texture1;
+    p.w0 = wind.w?.texture0;
+    p.w1 = wind.w?.texture1;
+  }
+
+  /** The one place that queues the particles' draw. */
+  private queueDraw(fs: FrameState, context: Context, textures: ParticleTextures): void {
+    const d = this.draw.params;
+    d.widthPx = this.opts.widthPx;
+    d.headLengthPx = this.opts.headLengthPx;
+    d.opacity = this.opts.opacity;
+    d.heightExaggeration = this.opts.heightExaggeration;
+    d.headSlot = this.headSlot;
+    this.draw.prepare(context, textures, this.opts.count, this.opts.smoothTrails, this.wind.u!.bounds);
+    fs.commandList.push(this.draw.command);
+  }
+
+  /**
+   * Reads the particles' current state back from the GPU (for tests and debugging).
+   * @returns undefined before the first frame that had the field's textures.
+   * Performance: stalls the GPU and allocates 3 × 16 bytes per particle.
+   */
+  readParticles(): ParticleSnapshot | undefined {
+    this.checkNotDestroyed("readParticles");
+    const textures = this.textures;
+    if (textures === undefined || this.context === undefined || this.stepCounter === 0) return undefined;
+    const texels = textures.width * textures.height * 4;
+    const read = (texture: typeof textures.read.position) =>
+      readFloatTexture(this.context!, texture, new Float32Array(texels)).subarray(0, this.opts.count * 4);
+    return {
+      count: this.opts.count,
+      position: read(textures.read.position),
+      velocity: read(textures.read.velocity),
+      state: read(textures.read.state),
+      step: this.stepCounter,
+    };
+  }
+
+  private freeTextures(): void {
+    this.passes.forgetTextures();
+    this.draw.forgetTextures();
+    this.textures?.destroy();
+    this.textures = undefined;
+    this.needsReset = true;
+  }
+
+  private releaseGpu(): void {
+    this.freeTextures();
+    this.passes.destroy();
+    this.draw.destroy();
+    this.rampDirty = true;
+  }
+
+  /** True after {@link destroy}. */
+  isDestroyed(): boolean {
+    return this.destroyed;
+  }
+
+  /** Frees every texture, framebuffer, shader program, vertex array and render state. Returns undefined. */
+  destroy(): undefined {
+    if (this.destroyed) return undefined;
+    this.releaseGpu();
+    this.frameCommand.draws.length = 0;
+    this.destroyed = true;
+    return undefined;
+  }
+
+  private checkNotDestroyed(who: string): void {
+    if (this.destroyed) throw new DeveloperError(`WindParticlePrimitive.${who}: this primitive was destroyed.`);
+  }
+}

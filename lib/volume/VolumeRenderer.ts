@@ -1,0 +1,203 @@
+/**
+ * The volume's GPU side: the transfer-function texture, the programs, the
+ * offscreen target of the edge pass and the two draw commands. It owns every
+ * GPU resource the primitive creates (the field owns the level textures) and
+ * frees each one when it is replaced or destroyed.
+ *
+ * Pass order in a frame: ray march (into the offscreen target when edges are on,
+ * else straight into the scene) → edges (offscreen image over the scene).
+ * Both are full-screen quads in Pass.VOXELS, executeInClosestFrustum, no depth
+ * test or write, premultiplied-alpha blending: after the globe, so the globe
+ * depth texture is valid, as Cesium's voxels do.
+ */
+import { BlendingState, BoundingSphere, PrimitiveType } from "cesium";
+import {
+  DrawCommand,
+  Framebuffer,
+  Pass,
+  PixelDatatype,
+  PixelFormat,
+  RenderState,
+  Sampler,
+  Texture,
+  TextureMagnificationFilter,
+  TextureMinificationFilter,
+  TextureWrap,
+  type Context,
+  type FrameState,
+  type RenderState as RenderStateType,
+  type ShaderProgram,
+} from "../cesium/private";
+import { TRANSFER_FUNCTION_SIZE } from "./volumeDefaults";
+import { createEdgesProgram, createRaymarchProgram, sameKey, type RaymarchShaderKey } from "./volumeShaders";
+import type { VolumeUniforms } from "./volumeUniforms";
+
+/** The resources alive now, for leak tests. */
+export interface VolumeResourceCounts {
+  textures: number;
+  framebuffers: number;
+  programs: number;
+}
+
+/** The volume's GPU resources and commands (see the file comment for the pass order). */
+export class VolumeRenderer {
+  private table: ReturnType<typeof createTableTexture> | undefined;
+  private raymarchProgram: ShaderProgram | undefined;
+  /** The key the current ray-march program was built for. */
+  private readonly raymarchKey: RaymarchShaderKey = { interpolation: "hybrid", silhouette: false, logDepth: false };
+  private edgesProgram: ShaderProgram | undefined;
+  private edgesLogDepth = false;
+  private target: ReturnType<typeof createTarget> | undefined;
+  private readonly raymarchCommand: ReturnType<typeof createCommand>;
+  private readonly edgesCommand: ReturnType<typeof createCommand>;
+  // Render states come from Cesium's cache, which checks them against the context's limits: made on the first frame.
+  private blendState: RenderStateType | undefined;
+  private overwriteState: RenderStateType | undefined;
+
+  constructor(
+    owner: unknown,
+    private readonly uniforms: VolumeUniforms,
+    boundingVolume: BoundingSphere,
+  ) {
+    this.raymarchCommand = createCommand(owner, uniforms.raymarchMap, boundingVolume);
+    this.edgesCommand = createCommand(owner, uniforms.edgesMap, boundingVolume);
+  }
+
+  /** Uploads a new transfer-function table (RGBA8). Creates the texture on first use. */
+  setTable(context: Context, bytes: Uint8Array): void {
+    if (this.table === undefined) this.table = createTableTexture(context, bytes);
+    else this.table.copyFrom({ source: { width: TRANSFER_FUNCTION_SIZE, height: 1, arrayBufferView: bytes } });
+    this.uniforms.table = this.table;
+  }
+
+  /** Pushes this frame's commands; rebuilds a program only when its key changed. */
+  queue(frameState: FrameState, key: RaymarchShaderKey, edges: boolean): void {
+    const context = frameState.context;
+    this.blendState ??= RenderState.fromCache({
+      depthTest: { enabled: false },
+      depthMask: false,
+      blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,
+    });
+    // Into the offscreen target every pixel is overwritten, so it needs no clear.
+    this.overwriteState ??= RenderState.fromCache({ depthTest: { enabled: false }, depthMask: false });
+    if (this.raymarchProgram === undefined || !sameKey(key, this.raymarchKey)) {
+      this.raymarchProgram?.destroy();
+      this.raymarchProgram = createRaymarchProgram(context, key);
+      Object.assign(this.raymarchKey, key);
+    }
+    this.raymarchCommand.shaderProgram = this.raymarchProgram;
+    this.raymarchCommand.vertexArray = context.getViewportQuadVertexArray();
+    if (!edges) {
+      this.freeEdges();
+      this.raymarchCommand.framebuffer = undefined;
+      this.raymarchCommand.renderState = this.blendState;
+      frameState.commandList.push(this.raymarchCommand);
+      return;
+    }
+    const target = this.ensureTarget(context);
+    if (this.edgesProgram === undefined || this.edgesLogDepth !== key.logDepth) {
+      this.edgesProgram?.destroy();
+      this.edgesProgram = createEdgesProgram(context, key.logDepth);
+      this.edgesLogDepth = key.logDepth;
+    }
+    this.raymarchCommand.framebuffer = target;
+    this.raymarchCommand.renderState = this.overwriteState;
+    this.uniforms.image = target.getColorTexture(0);
+    this.edgesCommand.shaderProgram = this.edgesProgram;
+    this.edgesCommand.vertexArray = this.raymarchCommand.vertexArray;
+    this.edgesCommand.renderState = this.blendState;
+    // Same pass and bounding volume: Cesium's stable back-to-front sort keeps this order.
+    frameState.commandList.push(this.raymarchCommand, this.edgesCommand);
+  }
+
+  /** Counts what is alive (the transfer-function texture, the target's texture and framebuffer, programs). */
+  counts(): VolumeResourceCounts {
+    return {
+      textures: (this.table ? 1 : 0) + (this.target ? 1 : 0),
+      framebuffers: this.target ? 1 : 0,
+      programs: (this.raymarchProgram ? 1 : 0) + (this.edgesProgram ? 1 : 0),
+    };
+  }
+
+  /** Frees every GPU resource. */
+  destroy(): void {
+    this.freeEdges();
+    this.raymarchProgram = this.raymarchProgram?.destroy();
+    this.table = this.table?.destroy();
+    this.uniforms.table = undefined;
+  }
+
+  private ensureTarget(context: Context) {
+    const width = context.drawingBufferWidth;
+    const height = context.drawingBufferHeight;
+    const current = this.target;
+    if (current !== undefined) {
+      const texture = current.getColorTexture(0);
+      if (texture.width === width && texture.height === height) return current;
+      current.destroy();
+    }
+    this.target = createTarget(context, width, height);
+    return this.target;
+  }
+
+  /** Frees the edge pass's target and program at once (when edges are turned off); the next frame recreates them. */
+  releaseEdges(): void {
+    this.freeEdges();
+  }
+
+  private freeEdges(): void {
+    this.target = this.target?.destroy();
+    this.edgesProgram = this.edgesProgram?.destroy();
+    this.uniforms.image = undefined;
+  }
+}
+
+function createCommand(owner: unknown, uniformMap: Record<string, () => unknown>, boundingVolume: BoundingSphere) {
+  return new DrawCommand({
+    owner,
+    primitiveType: PrimitiveType.TRIANGLES,
+    pass: Pass.VOXELS,
+    uniformMap,
+    boundingVolume,
+    // Culled against the frustum and the globe's horizon by its bounding sphere, drawn once, in the nearest frustum.
+    cull: true,
+    occlude: true,
+    executeInClosestFrustum: true,
+  });
+}
+
+function createTableTexture(context: Context, bytes: Uint8Array) {
+  return new Texture({
+    context,
+    width: TRANSFER_FUNCTION_SIZE,
+    height: 1,
+    pixelFormat: PixelFormat.RGBA,
+    pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
+    flipY: false,
+    sampler: new Sampler({
+      wrapS: TextureWrap.CLAMP_TO_EDGE,
+      wrapT: TextureWrap.CLAMP_TO_EDGE,
+      minificationFilter: TextureMinificationFilter.LINEAR,
+      magnificationFilter: TextureMagnificationFilter.LINEAR,
+    }),
+    source: { width: TRANSFER_FUNCTION_SIZE, height: 1, arrayBufferView: bytes },
+  });
+}
+
+function createTarget(context: Context, width: number, height: number) {
+  const texture = new Texture({
+    context,
+    width,
+    height,
+    pixelFormat: PixelFormat.RGBA,
+    pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
+    flipY: false,
+    sampler: new Sampler({
+      wrapS: TextureWrap.CLAMP_TO_EDGE,
+      wrapT: TextureWrap.CLAMP_TO_EDGE,
+      minificationFilter: TextureMinificationFilter.NEAREST,
+      magnificationFilter: TextureMagnificationFilter.NEAREST,
+    }),
+  });
+  return new Framebuffer({ context, colorTextures: [texture], destroyAttachments: true });
+}

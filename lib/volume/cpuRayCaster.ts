@@ -1,0 +1,169 @@
+/**
+ * The CPU reference ray caster: the same geometry, sampling, transfer function
+ * and compositing as glsl/volume/raymarch.frag.glsl, in float64. It renders
+ * the test images the GPU is compared with, and serves pick().
+ */
+import { ellipsoidRoots, geodeticFromCartesian, shellInterval, type Geodetic, type Ray } from "./shellGeometry";
+import { sampleNearest, sampleTrilinear, type VolumeValues } from "./cpuSampling";
+import { lookupTransferFunction } from "./transferFunction";
+import { textureCoordinates, type VolumeLayout } from "./volumeLayout";
+import type { InterpolationMode } from "./volumeDefaults";
+
+/** What a march needs besides the geometry. */
+export interface MarchSettings {
+  interpolation: InterpolationMode;
+  hybridSpacing: number;
+  stepVoxels: number;
+  maximumSamples: number;
+  earlyTerminationAlpha: number;
+  /** [min, max] in the variable's units, mapped onto the table. */
+  valueRange: readonly [number, number];
+  /** RGBA8 lookup table (transferFunction.ts). */
+  table: Uint8Array;
+  /** Offset of the first sample in steps, [0, 1); 0.5 samples segment midpoints (no jitter). */
+  sampleOffset: number;
+}
+
+/** Called at each composited sample: t along the ray, the value, the accumulated opacity after it. False stops. */
+export type SampleVisitor = (t: number, value: number, accumulatedAlpha: number) => boolean;
+
+const scratchInterval: [number, number] = [0, 0];
+const scratchRoots: number[] = [];
+const scratchGeodetic: Geodetic = { longitude: 0, latitude: 0, heightM: 0 };
+const scratchUvw = new Float64Array(3);
+const scratchUvwB = new Float64Array(3);
+const scratchRgba = new Float64Array(4);
+
+/** The first positive root of the ellipsoid (height 0): where the globe stops the ray, as the GPU's globe depth does. */
+export function globeDistance(ray: Ray): number {
+  scratchRoots.length = 0;
+  ellipsoidRoots(ray, 0, scratchRoots);
+  let t = Infinity;
+  for (const root of scratchRoots) if (root > 0 && root < t) t = root;
+  return t;
+}
+
+function uvwAt(layout: VolumeLayout, ray: Ray, t: number, result: Float64Array): Float64Array {
+  const g = geodeticFromCartesian(
+    ray.origin[0] + t * ray.direction[0],
+    ray.origin[1] + t * ray.direction[1],
+    ray.origin[2] + t * ray.direction[2],
+    scratchGeodetic,
+  );
+  textureCoordinates(layout, g.longitude, g.latitude, g.heightM, result);
+  return result;
+}
+
+/** Where the values come from: a level volume (the GPU's twin) or the field's CPU tiles (pick). */
+export interface ValueSource {
+  /** The value at a point given in radians and drawn metres and at its texture coordinates; NaN when missing. */
+  value(longitude: number, latitude: number, drawnHeightM: number, uvw: Float64Array, nearest: boolean): number;
+}
+
+/** A {@link ValueSource} over level volumes, sampled exactly as the shader samples its 3D textures. */
+export function volumeSource(volume: VolumeValues): ValueSource {
+  return {
+    value: (_longitude, _latitude, _heightM, uvw, nearest) =>
+      nearest ? sampleNearest(volume, uvw[0], uvw[1], uvw[2]) : sampleTrilinear(volume, uvw[0], uvw[1], uvw[2]),
+  };
+}
+
+function valueAt(source: ValueSource, layout: VolumeLayout, ray: Ray, t: number, nearest: boolean): number {
+  const uvw = uvwAt(layout, ray, t, scratchUvw);
+  return source.value(scratchGeodetic.longitude, scratchGeodetic.latitude, scratchGeodetic.heightM, uvw, nearest);
+}
+
+/**
+ * Marches one ray front to back (Eq. 2–3 with the corrected α′ᵢ₊₁ = α′ᵢ + (1 − α′ᵢ)αᵢ) and writes premultiplied
+ * RGBA into `result`. `ray.direction` must be unit length. Returns the number of samples taken.
+ */
+export function marchRay(
+  ray: Ray,
+  layout: VolumeLayout,
+  source: ValueSource,
+  settings: MarchSettings,
+  result: Float64Array,
+  visit?: SampleVisitor,
+): number {
+  result.fill(0);
+  if (!shellInterval(ray, layout.box, scratchInterval)) return 0;
+  const tEnter = scratchInterval[0];
+  const tExit = Math.min(scratchInterval[1], globeDistance(ray));
+  if (!(tExit > tEnter)) return 0;
+  const a = uvwAt(layout, ray, tEnter, scratchUvwB);
+  const ax = a[0] * layout.size[0];
+  const ay = a[1] * layout.size[1];
+  const az = a[2] * layout.size[2];
+  const b = uvwAt(layout, ray, tExit, scratchUvwB);
+  const voxels = Math.hypot(b[0] * layout.size[0] - ax, b[1] * layout.size[1] - ay, b[2] * layout.size[2] - az);
+  const count = Math.max(1, Math.min(settings.maximumSamples, Math.ceil(voxels / settings.stepVoxels)));
+  const dt = (tExit - tEnter) / count;
+  const stepVoxels = voxels / count;
+  const [vMin, vMax] = settings.valueRange;
+  const s = settings.hybridSpacing;
+  const nearest = settings.interpolation === "nearest";
+  let anchorT0 = 0;
+  let anchorV0 = 0;
+  let anchorT1 = 0;
+  let anchorV1 = 0;
+  let taken = 0;
+  for (let i = 0; i < count; i++) {
+    const t = tEnter + (i + settings.sampleOffset) * dt;
+    let value: number;
+    if (settings.interpolation !== "hybrid") {
+      value = valueAt(source, layout, ray, t, nearest);
+    } else {
+      if (i % s === 0) {
+        // The previous anchor's far end is this sample: carry it, so each anchor costs one trilinear read.
+        anchorV0 = i === 0 ? valueAt(source, layout, ray, t, false) : anchorV1;
+        anchorT0 = t;
+        anchorT1 = i + s < count ? tEnter + (i + s + settings.sampleOffset) * dt : tExit;
+        anchorV1 = valueAt(source, layout, ray, anchorT1, false);
+      }
+      const span = anchorT1 - anchorT0;
+      value = span > 0 ? anchorV0 + ((anchorV1 - anchorV0) * (t - anchorT0)) / span : anchorV0;
+    }
+    taken++;
+    if (Number.isNaN(value)) continue;
+    lookupTransferFunction(settings.table, (value - vMin) / (vMax - vMin), scratchRgba);
+    // Opacity in the table is per voxel; a step of stepVoxels voxels lets through (1 − α)^stepVoxels.
+    const alpha = 1 - Math.pow(1 - scratchRgba[3], stepVoxels);
+    const weight = (1 - result[3]) * alpha;
+    result[0] += weight * scratchRgba[0];
+    result[1] += weight * scratchRgba[1];
+    result[2] += weight * scratchRgba[2];
+    result[3] += weight;
+    if (visit !== undefined && !visit(t, value, result[3])) break;
+    if (result[3] >= settings.earlyTerminationAlpha) break;
+  }
+  return taken;
+}
+
+/** A ray through the centre of pixel (x, y) (y from the top), unit direction, written into `ray`; false for none. */
+export type RayAt = (x: number, y: number, ray: Ray) => boolean;
+
+/**
+ * Renders a width × height image, premultiplied RGBA in [0, 1], rows from the top, into a new Float64Array.
+ * Performance: O(pixels · samples); for tests and small images.
+ */
+export function renderReferenceImage(
+  width: number,
+  height: number,
+  rayAt: RayAt,
+  layout: VolumeLayout,
+  volume: VolumeValues,
+  settings: MarchSettings,
+): Float64Array {
+  const image = new Float64Array(width * height * 4);
+  const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
+  const pixel = new Float64Array(4);
+  const source = volumeSource(volume);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      if (!rayAt(x, y, ray)) continue;
+      marchRay(ray, layout, source, settings, pixel);
+      image.set(pixel, 4 * (x + width * y));
+    }
+  }
+  return image;
+}

@@ -1,0 +1,106 @@
+/**
+ * The uniform values of the volume's passes, held in one object that is
+ * filled each frame from the layout and options (no allocation), and the two
+ * uniform maps Cesium reads them through.
+ */
+import { Cartesian2, Cartesian3, Cartesian4 } from "cesium";
+import type { Texture, Texture3D } from "../cesium/private";
+import { HEIGHT_TABLE_SIZE } from "./volumeDefaults";
+import type { VolumeLayout } from "./volumeLayout";
+
+/** The march settings the shader reads, in the units of {@link VOLUME_DEFAULTS}. */
+export interface MarchUniformInput {
+  stepVoxels: number;
+  earlyTerminationAlpha: number;
+  hybridSpacing: number;
+  jitter: boolean;
+  maximumSamples: number;
+  valueRange: readonly [number, number];
+  silhouetteStrength: number;
+  silhouetteExponent: number;
+  edgeThreshold: number;
+  edgeStrength: number;
+  edgeColor: readonly number[];
+}
+
+/** Uniform values of both passes, refreshed in place each frame. */
+export class VolumeUniforms {
+  volume0: Texture3D | undefined;
+  volume1: Texture3D | undefined;
+  table: Texture | undefined;
+  image: Texture | undefined;
+  timeWeight = 0;
+  readonly volumeSize = new Cartesian3(1, 1, 1);
+  readonly valueRange = new Cartesian2(0, 1);
+  readonly box = new Cartesian4();
+  readonly boxHeights = new Cartesian2();
+  readonly data = new Cartesian4();
+  readonly heightMap = new Cartesian4();
+  readonly heightTable: Cartesian4[] = Array.from({ length: HEIGHT_TABLE_SIZE / 4 }, () => new Cartesian4());
+  readonly march = new Cartesian4();
+  maximumSamples = 1;
+  readonly silhouette = new Cartesian2();
+  readonly edge = new Cartesian2();
+  readonly edgeColor = new Cartesian3();
+
+  readonly raymarchMap: Record<string, () => unknown> = {
+    u_volume0: () => this.volume0,
+    u_volume1: () => this.volume1,
+    u_timeWeight: () => this.timeWeight,
+    u_volumeSize: () => this.volumeSize,
+    u_table: () => this.table,
+    u_valueRange: () => this.valueRange,
+    u_box: () => this.box,
+    u_boxHeights: () => this.boxHeights,
+    u_data: () => this.data,
+    u_heightMap: () => this.heightMap,
+    u_heightTable: () => this.heightTable,
+    u_march: () => this.march,
+    u_maximumSamples: () => this.maximumSamples,
+    u_silhouette: () => this.silhouette,
+  };
+
+  readonly edgesMap: Record<string, () => unknown> = {
+    u_image: () => this.image,
+    u_edge: () => this.edge,
+    u_edgeColor: () => this.edgeColor,
+  };
+
+  /** Copies the layout (geometry and height table) into the uniforms. */
+  setLayout(layout: VolumeLayout): void {
+    const { box } = layout;
+    Cartesian4.fromElements(box.west, box.south, box.east, box.north, this.box);
+    Cartesian2.fromElements(box.minimumHeightM, box.maximumHeightM, this.boxHeights);
+    Cartesian4.fromElements(layout.dataWest, layout.dataSouth, layout.longitudeSpan, layout.latitudeSpan, this.data);
+    const range = layout.tableMaximumHeightM - layout.tableMinimumHeightM;
+    Cartesian4.fromElements(
+      layout.heightScale,
+      layout.heightOffsetM,
+      layout.tableMinimumHeightM,
+      range > 0 ? 1 / range : 0,
+      this.heightMap,
+    );
+    const table = layout.heightTable;
+    for (let i = 0; i < this.heightTable.length; i++) {
+      Cartesian4.fromElements(table[4 * i], table[4 * i + 1], table[4 * i + 2], table[4 * i + 3], this.heightTable[i]);
+    }
+    Cartesian3.fromElements(layout.size[0], layout.size[1], layout.size[2], this.volumeSize);
+  }
+
+  /** Copies the march, transfer-function range, silhouette and edge settings. */
+  setMarch(input: MarchUniformInput): void {
+    Cartesian4.fromElements(
+      input.stepVoxels,
+      input.earlyTerminationAlpha,
+      input.hybridSpacing,
+      input.jitter ? 1 : 0,
+      this.march,
+    );
+    this.maximumSamples = input.maximumSamples;
+    const [min, max] = input.valueRange;
+    Cartesian2.fromElements(min, 1 / (max - min), this.valueRange);
+    Cartesian2.fromElements(input.silhouetteStrength, input.silhouetteExponent, this.silhouette);
+    Cartesian2.fromElements(input.edgeThreshold, input.edgeStrength, this.edge);
+    Cartesian3.fromElements(input.edgeColor[0], input.edgeColor[1], input.edgeColor[2], this.edgeColor);
+  }
+}

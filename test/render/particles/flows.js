@@ -1,0 +1,121 @@
+// Analytic wind fields for the particle tracking tests, loadable both in Node (to write their tile sets with
+// writeTileSet) and in the browser page (as the CPU twin's sampler). Each flow gives the wind in m/s at
+// (lon°, lat°, height m, seconds since its first time), linear in time between its time steps, as the field
+// blends them (Eq. 13).
+const R = 6371000;
+const RAD = Math.PI / 180;
+
+/** Solid-body rotation about (120°E, 20°N): circles of constant radius in X = Δλ·cos φc, Y = Δφ. */
+const OMEGA = (2 * Math.PI) / (48 * 3600);
+const ROT_LON = 120;
+const ROT_LAT = 20;
+
+/** @type {Record<string, any>} */
+export const FLOWS = {
+  rotation: {
+    grid: { lon: [110, 0.25, 81], lat: [10, 0.25, 81] },
+    heights: [500, 1500],
+    times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z"],
+    camera: { longitude: 120, latitude: 20, height: 6.0e6 },
+    center: [ROT_LON, ROT_LAT],
+    omega: OMEGA,
+    wind(lon, lat, _h, _t, out) {
+      out[0] = (-OMEGA * R * Math.cos(lat * RAD) * (lat - ROT_LAT) * RAD) / Math.cos(ROT_LAT * RAD);
+      out[1] = OMEGA * R * (lon - ROT_LON) * RAD * Math.cos(ROT_LAT * RAD);
+      out[2] = 0;
+    },
+  },
+  antimeridian: {
+    // 170°E to 200°E (160°W): the domain crosses the antimeridian.
+    grid: { lon: [170, 0.25, 121], lat: [10, 0.25, 41] },
+    heights: [1000],
+    times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z"],
+    camera: { longitude: 185, latitude: 15, height: 5.0e6 },
+    wind(_lon, _lat, _h, _t, out) {
+      out[0] = 20;
+      out[1] = 0;
+      out[2] = 0;
+    },
+  },
+  pole: {
+    // All longitudes (2° cells), 80°N to 89.75°N: particles run north-east into the last cells before the pole.
+    grid: { lon: [0, 2, 180], lat: [80, 0.25, 40] },
+    heights: [1000],
+    times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z"],
+    camera: { longitude: 0, latitude: 90, height: 4.0e6 },
+    wind(_lon, _lat, _h, _t, out) {
+      out[0] = 10;
+      out[1] = 5;
+      out[2] = 0;
+    },
+  },
+  rising: {
+    // A steady updraft of 0.05 m/s under a weak eastward wind: with verticalMotion particles climb w·t.
+    grid: { lon: [110, 0.25, 41], lat: [10, 0.25, 41] },
+    heights: [500, 1500, 3000],
+    times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z"],
+    camera: { longitude: 115, latitude: 15, height: 4.0e6 },
+    withW: true,
+    wind(_lon, _lat, _h, _t, out) {
+      out[0] = 2;
+      out[1] = 0;
+      out[2] = 0.05;
+    },
+  },
+  unsteady: {
+    // Eastward at the first step, northward at the second, 6 h later: pathlines and streamlines part ways.
+    grid: { lon: [110, 0.25, 81], lat: [10, 0.25, 81] },
+    heights: [1000],
+    times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z"],
+    camera: { longitude: 120, latitude: 20, height: 6.0e6 },
+    wind(_lon, _lat, _h, t, out) {
+      const s = Math.min(1, Math.max(0, t / 21600));
+      out[0] = 20 * (1 - s);
+      out[1] = 20 * s;
+      out[2] = 0;
+    },
+  },
+};
+
+/** The flow's grid as a tile-format grid. */
+export function gridOf(flow) {
+  const axis = ([start, step, count]) => ({ start, step, count });
+  return {
+    longitude: axis(flow.grid.lon),
+    latitude: axis(flow.grid.lat),
+    heights: flow.heights,
+    vertical: { name: "height", units: "m", values: flow.heights, heightSource: "height" },
+  };
+}
+
+/** The flow's domain: outer cell edges and the height range, as the field reports it. */
+export function domainOf(flow) {
+  const [lon0, dLon, nLon] = flow.grid.lon;
+  const [lat0, dLat, nLat] = flow.grid.lat;
+  return {
+    west: lon0 - dLon / 2,
+    east: lon0 + (nLon - 0.5) * dLon,
+    south: lat0 - dLat / 2,
+    north: lat0 + (nLat - 0.5) * dLat,
+    minimumHeightM: flow.heights[0],
+    maximumHeightM: flow.heights[flow.heights.length - 1],
+  };
+}
+
+/** One slab (variable at a time index) for writeTileSet: index x + nx·(y + ny·z). */
+export function slabOf(flow, variable, timeIndex) {
+  const [lon0, dLon, nx] = flow.grid.lon;
+  const [lat0, dLat, ny] = flow.grid.lat;
+  const nz = flow.heights.length;
+  const t = (Date.parse(flow.times[timeIndex]) - Date.parse(flow.times[0])) / 1000;
+  const component = { u: 0, v: 1, w: 2 }[variable];
+  const out = new Float64Array(3);
+  const slab = new Float32Array(nx * ny * nz);
+  for (let z = 0; z < nz; z++)
+    for (let y = 0; y < ny; y++)
+      for (let x = 0; x < nx; x++) {
+        flow.wind(lon0 + x * dLon, lat0 + y * dLat, flow.heights[z], t, out);
+        slab[x + nx * (y + ny * z)] = out[component];
+      }
+  return slab;
+}

@@ -1,0 +1,131 @@
+// The particle life cycle in a real browser over the sample typhoon: density stays even over a long run,
+// destroy() frees every WebGL object over 100 create/destroy cycles, and run-time option changes rebuild only
+// what depends on them.
+import { mkdirSync, rmSync } from "node:fs";
+import path from "node:path";
+import { main } from "../../../data-tools/cli/main.js";
+import { REPO_ROOT, startServer } from "../../../examples/server.js";
+import { launchBrowser, openPage } from "../harness/browser.js";
+
+const WORK = path.join(REPO_ROOT, ".tmp/render-particles-lifecycle");
+
+let server;
+let chromium;
+beforeAll(async () => {
+  rmSync(WORK, { recursive: true, force: true });
+  mkdirSync(WORK, { recursive: true });
+  const nc = path.join(WORK, "hato-small.nc");
+  const synth = ["synth", "--out", nc, "--resolution", "0.5", "--levels", "1000,850,500,200"];
+  expect(
+    await main([...synth, "--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"]),
+  ).toBe(0);
+  expect(await main(["build", nc, "--out", path.join(WORK, "tiles")])).toBe(0);
+  server = await startServer();
+  chromium = await launchBrowser();
+});
+afterAll(async () => {
+  await chromium?.close();
+  await server?.close();
+  rmSync(WORK, { recursive: true, force: true });
+});
+
+async function inPage(name, spec) {
+  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+    width: 160,
+    height: 120,
+  });
+  try {
+    await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
+    const manifestUrl = `${server.url}/.tmp/render-particles-lifecycle/tiles/manifest.json`;
+    const result = await page.evaluate(
+      async (n, s) => (await import("/test/render/particles/lifecycle-page.js"))[n](s),
+      name,
+      { ...spec, manifestUrl },
+    );
+    return { ...result, problems };
+  } finally {
+    await page.close();
+  }
+}
+
+test("density stays even: after 2000 steps every one of 4 × 4 domain cells holds 0.7–1.3× its area's share", async () => {
+  const result = await inPage("runDensity", { steps: 2000, count: 8192 });
+  expect(result.problems).toEqual([]);
+  expect(result.glError).toBe(0);
+  expect(result.steps).toBeGreaterThanOrEqual(2000);
+  const spread = (ratios) => Math.max(...ratios.map((r) => Math.abs(r - 1)));
+  console.log(
+    `density: alive ${result.first.alive} → ${result.last.alive} of 8192 (${result.msPerFrame.toFixed(0)} ms/frame); worst cell ${spread(result.first.ratios).toFixed(3)} → ${spread(result.last.ratios).toFixed(3)} from even`,
+  );
+  // No thinning out: (almost) every particle is alive at the end, as at the start.
+  expect(result.last.alive).toBeGreaterThan(0.99 * 8192);
+  // 8192 particles in 16 cells: about 512 each, Poisson noise ±4.4 %; 30 % catches real clumping or emptying.
+  expect(spread(result.first.ratios)).toBeLessThan(0.3);
+  expect(spread(result.last.ratios)).toBeLessThan(0.3);
+});
+
+test("100 create/render/destroy cycles leave no WebGL object behind", async () => {
+  const result = await inPage("runCycles", { cycles: 100 });
+  expect(result.problems).toEqual([]);
+  expect(result.glError).toBe(0);
+  expect(result.destroyedAll).toBe(true);
+  // A leak grows with the cycles. Textures, framebuffers, buffers and vertex arrays stay exactly level from
+  // cycle 10 on; programs may only fall (Cesium creates and frees a few of its own globe shaders lazily: the
+  // counts went 9 … 8 with brief dips, never up).
+  const settled = result.liveAfter.slice(10);
+  for (const kind of ["Texture", "Framebuffer", "Buffer", "VertexArray", "Renderbuffer"]) {
+    expect([kind, ...new Set(settled.map((live) => live[kind]))]).toEqual([kind, result.liveAfter[10][kind]]);
+  }
+  expect(Math.max(...settled.map((live) => live.Program))).toBeLessThanOrEqual(result.liveAfter[10].Program);
+  console.log(
+    `live WebGL objects after cycle 10 and 99: ${JSON.stringify([result.liveAfter[10], result.liveAfter[99]])}`,
+  );
+});
+
+test("run-time option changes rebuild only what depends on them", async () => {
+  const changes = [
+    { widthPx: 3 },
+    { speedFactor: 500 },
+    { lifetimeRangeS: [3600, 7200] },
+    {
+      colorRamp: [
+        { speedMps: 0, color: "white" },
+        { speedMps: 30, color: "red" },
+      ],
+    },
+    { levels: [1, 2] },
+    { integrator: "rk4" },
+    { smoothTrails: true },
+    { trailLength: 24 },
+    { count: 512 },
+  ];
+  const result = await inPage("runOptionChanges", { changes });
+  expect(result.problems).toEqual([]);
+  expect(result.glError).toBe(0);
+  const byName = Object.fromEntries(result.results.map((r) => [r.change, r]));
+  for (const name of ["widthPx", "speedFactor", "lifetimeRangeS", "colorRamp", "levels"]) {
+    expect([name, byName[name].programs, byName[name].textures]).toEqual([name, 0, 0]);
+  }
+  // One shader each; new textures only where the state's size changes (6 state + 1 trail texture).
+  expect([byName.integrator.programs, byName.integrator.textures]).toEqual([1, 0]);
+  expect([byName.smoothTrails.programs, byName.smoothTrails.textures]).toEqual([1, 0]);
+  expect(byName.trailLength.textures).toBe(7);
+  expect(byName.count.textures).toBe(7);
+  expect(byName.count.count).toBe(512);
+  // The simulation kept running through every change, and all particles are alive after each.
+  for (const r of result.results) {
+    expect(r.steps).toBe(2);
+    expect(r.alive).toBe(r.count);
+  }
+  expect(result.hiddenSteps).toBe(0);
+});
+
+test("in requestRenderMode the particles ask for frames while the field loads and while they move, only then", async () => {
+  const result = await inPage("runRequestRender", {});
+  expect(result.problems).toEqual([]);
+  expect(result.started).toBe(true);
+  // Moving (speedFactor > 0): every frame asked for the next; paused (speedFactor 0) or the option off: none.
+  expect(result.requested).toEqual([true, false, false]);
+  expect(result.stepsWithoutAsking[0]).toBe(5);
+  expect(result.stepsWithoutAsking[2]).toBe(0);
+});

@@ -1,0 +1,88 @@
+// Golden images of WindParticlePrimitive over the sample typhoon (fixed seed, time and frames), from above and
+// obliquely, with straight and Bézier-smoothed trails; plus log depth off and MSAA against the same goldens.
+import { mkdirSync, readFileSync, rmSync } from "node:fs";
+import { PNG } from "pngjs";
+import path from "node:path";
+import { main } from "../../../data-tools/cli/main.js";
+import { REPO_ROOT } from "../../../examples/server.js";
+import { compareWithGolden, DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
+import { listCases, openSession } from "../harness/session.js";
+
+const WORK = path.join(REPO_ROOT, ".tmp/render-particles-typhoon");
+
+/** @type {Awaited<ReturnType<typeof openSession>>} */
+let session;
+beforeAll(async () => {
+  rmSync(WORK, { recursive: true, force: true });
+  mkdirSync(WORK, { recursive: true });
+  const nc = path.join(WORK, "hato-small.nc");
+  const synth = ["synth", "--out", nc, "--resolution", "0.5", "--levels", "1000,850,500,200"];
+  expect(
+    await main([...synth, "--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"]),
+  ).toBe(0);
+  expect(await main(["build", nc, "--out", path.join(WORK, "tiles")])).toBe(0);
+  session = await openSession();
+});
+afterAll(async () => {
+  await session?.close();
+  rmSync(WORK, { recursive: true, force: true });
+});
+
+const cases = listCases("particles");
+
+describe.each(cases)("particles/$name", ({ dir, spec }) => {
+  /** @type {Awaited<ReturnType<typeof session.render>>} */
+  let rendered;
+  beforeAll(async () => {
+    rendered = await session.render(spec);
+  });
+
+  test("renders with no page, console or WebGL error", () => {
+    expect(rendered.problems).toEqual([]);
+  });
+
+  test("matches its golden image", () => {
+    const result = compareWithGolden(dir, rendered.image, spec.tolerance ?? DEFAULT_TOLERANCE);
+    if (!result.ok) throw new Error(result.message);
+  });
+});
+
+// The particles must be what the goldens show: the same scene with show = false differs from the golden.
+test("with show = false the top view loses what its golden shows", async () => {
+  const top = cases.find((c) => c.name === "typhoon-top");
+  const hidden = await session.render({
+    ...top.spec,
+    options: { ...top.spec.options, particles: { ...top.spec.options.particles, show: false } },
+  });
+  expect(hidden.problems).toEqual([]);
+  const golden = PNG.sync.read(readFileSync(path.join(top.dir, "expected.png")));
+  const result = diffImages(hidden.image, golden, top.spec.tolerance ?? DEFAULT_TOLERANCE);
+  expect(result.ok).toBe(false);
+  expect(result.ratio).toBeGreaterThan(0.05);
+});
+
+const oblique = cases.find((c) => c.name === "typhoon-oblique");
+/** The oblique golden, read (never written) by the variants below. */
+const obliqueGolden = () => PNG.sync.read(readFileSync(path.join(oblique.dir, "expected.png")));
+
+test("with log depth off the oblique view matches the same golden (log depth on)", async () => {
+  const rendered = await session.render({ ...oblique.spec, logarithmicDepthBuffer: false });
+  expect(rendered.problems).toEqual([]);
+  const result = diffImages(rendered.image, obliqueGolden(), { threshold: 0.1, maxDiffRatio: 0.01 });
+  if (!result.ok) throw new Error(result.message);
+});
+
+test("with MSAA ×4 the oblique view renders without error and stays close to the golden", async () => {
+  const rendered = await session.render({ ...oblique.spec, msaaSamples: 4 });
+  expect(rendered.problems).toEqual([]);
+  const result = diffImages(rendered.image, obliqueGolden(), { threshold: 0.2, maxDiffRatio: 0.03 });
+  if (!result.ok) throw new Error(result.message);
+});
+
+test("Bézier smoothing changes the trails: the smoothed and straight top-view goldens differ", () => {
+  // Seen from above the trails are long and curved around the eye; smoothing moved 0.47 % of the pixels past
+  // the colour threshold when these goldens were made (the oblique view, with shorter trails on screen: 0.11 %).
+  const read = (name) => PNG.sync.read(readFileSync(path.join(cases.find((c) => c.name === name).dir, "expected.png")));
+  const result = diffImages(read("typhoon-top-smooth"), read("typhoon-top"), DEFAULT_TOLERANCE);
+  expect(result.ok).toBe(false);
+});

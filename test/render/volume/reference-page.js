@@ -1,0 +1,166 @@
+// Browser side of the GPU-versus-CPU test: renders the volume alone (no globe,
+// sky or sun, black background) in each interpolation mode, renders the same
+// view with the CPU reference ray caster (float64, same geometry, transfer
+// function and compositing) and returns per-mode error statistics.
+/* global Cesium, CesiumTyphoon */
+import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
+import { waitForVolume } from "/test/render/volume/setup.js";
+
+function bareViewer(width, height) {
+  const container = document.getElementById("viewer");
+  container.style.width = `${width}px`;
+  container.style.height = `${height}px`;
+  const viewer = createOfflineViewer(container, {
+    useDefaultRenderLoop: false,
+    animation: false,
+    timeline: false,
+    msaaSamples: 1,
+    contextOptions: { webgl: { preserveDrawingBuffer: true } },
+  });
+  const scene = viewer.scene;
+  scene.globe.show = false;
+  scene.skyBox.show = false;
+  scene.skyAtmosphere.show = false;
+  scene.sun.show = false;
+  scene.moon.show = false;
+  scene.fog.enabled = false;
+  scene.backgroundColor = Cesium.Color.BLACK;
+  scene.postProcessStages.fxaa.enabled = false;
+  return viewer;
+}
+
+/** The canvas as RGBA rows from the top. */
+function readCanvas(viewer) {
+  const gl = viewer.scene.context._gl;
+  const width = gl.drawingBufferWidth;
+  const height = gl.drawingBufferHeight;
+  const bottomUp = new Uint8Array(width * height * 4);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
+  const image = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) {
+    image.set(bottomUp.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+  }
+  return image;
+}
+
+/** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
+function compare(gpu, cpu) {
+  let max = 0;
+  let sum = 0;
+  let over8 = 0;
+  let covered = 0;
+  const pixels = gpu.length / 4;
+  for (let p = 0; p < pixels; p++) {
+    let worst = 0;
+    for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(gpu[4 * p + c] - 255 * cpu[4 * p + c]));
+    if (cpu[4 * p + 3] > 0.02) covered++;
+    max = Math.max(max, worst);
+    sum += worst;
+    if (worst > 8) over8++;
+  }
+  return { max, mean: sum / pixels, over8Ratio: over8 / pixels, coveredRatio: covered / pixels };
+}
+
+export async function runReference(spec) {
+  const viewer = bareViewer(spec.width, spec.height);
+  viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(spec.time);
+  setView(viewer, spec.camera);
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
+  const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.volume }));
+  const textures = await waitForVolume(viewer, field, volume.variable);
+  const { level, timeIndex0, timeIndex1, weight, bounds } = textures;
+  const size = [textures.texture0.width, textures.texture0.height, textures.texture0.depth];
+  const values0 = await field.loadVolume(volume.variable, timeIndex0, level);
+  const values1 = await field.loadVolume(volume.variable, timeIndex1, level);
+  const layout = CesiumTyphoon.createLayout();
+  const scene = viewer.scene;
+  CesiumTyphoon.updateLayout(
+    layout,
+    bounds,
+    size,
+    field.grid.heights,
+    volume.clip,
+    volume.heightExaggeration,
+    scene.verticalExaggeration,
+    scene.verticalExaggerationRelativeHeight,
+  );
+  const camera = viewer.camera;
+  const pickRay = new Cesium.Ray();
+  const rayAt = (x, y, ray) => {
+    camera.getPickRay(new Cesium.Cartesian2(x + 0.5, y + 0.5), pickRay);
+    ray.origin = [pickRay.origin.x, pickRay.origin.y, pickRay.origin.z];
+    ray.direction = [pickRay.direction.x, pickRay.direction.y, pickRay.direction.z];
+    return true;
+  };
+  const results = {};
+  const images = {};
+  for (const mode of spec.modes) {
+    volume.interpolation = mode;
+    viewer.render();
+    const gl = scene.context._gl;
+    gl.finish();
+    const start = performance.now();
+    viewer.render();
+    gl.finish();
+    const frameMs = performance.now() - start;
+    const gpu = readCanvas(viewer);
+    images[mode] = gpu;
+    const settings = {
+      interpolation: mode,
+      hybridSpacing: volume.hybridSpacing,
+      stepVoxels: volume.stepVoxels,
+      maximumSamples: volume.maximumSamples,
+      earlyTerminationAlpha: volume.earlyTerminationAlpha,
+      valueRange: volume.valueRange,
+      table: volume.transferFunctionTable,
+      sampleOffset: 0.5,
+    };
+    const cpu = CesiumTyphoon.renderReferenceImage(
+      spec.width,
+      spec.height,
+      rayAt,
+      layout,
+      { values0, values1, weight, size },
+      settings,
+    );
+    // A control that must fail the tolerance: the same mode at the wrong time (the earlier step alone), or, for a
+    // case with spec.controlClip, the right time with the box clipped elsewhere.
+    let controlLayout = layout;
+    if (spec.controlClip) {
+      controlLayout = CesiumTyphoon.createLayout();
+      CesiumTyphoon.updateLayout(
+        controlLayout,
+        bounds,
+        size,
+        field.grid.heights,
+        spec.controlClip,
+        volume.heightExaggeration,
+        scene.verticalExaggeration,
+        scene.verticalExaggerationRelativeHeight,
+      );
+    }
+    const control = CesiumTyphoon.renderReferenceImage(
+      spec.width,
+      spec.height,
+      rayAt,
+      controlLayout,
+      { values0, values1, weight: spec.controlClip ? weight : 0, size },
+      settings,
+    );
+    results[mode] = { ...compare(gpu, cpu), control: compare(gpu, control), frameMs };
+    if (spec.returnImages)
+      results[mode].images = { gpu: Array.from(gpu), cpu: Array.from(cpu, (v) => Math.round(255 * v)) };
+  }
+  // Mean RGB difference (0–255) of each mode's GPU image from the hardware-trilinear one.
+  const modeDifference = {};
+  for (const mode of spec.modes) {
+    const other = Float64Array.from(images.trilinear, (v) => v / 255);
+    modeDifference[mode] = compare(images[mode], other).mean;
+  }
+  const glError = scene.context._gl.getError();
+  viewer.destroy();
+  field.destroy();
+  return { results, modeDifference, weight, level, size, glError };
+}
+
+window.runReference = runReference;

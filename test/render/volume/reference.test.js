@@ -1,0 +1,124 @@
+// The GPU ray caster against the CPU reference (lib/volume/cpuRayCaster.ts,
+// float64, same geometry, transfer function and compositing) for the same
+// camera, in every interpolation mode, between two time steps (weight 1/3).
+import { launchBrowser, openPage } from "../harness/browser.js";
+import { startServer } from "../../../examples/server.js";
+import { makeSampleTiles } from "./tiles.js";
+
+/**
+ * Allowed per-pixel RGB error (0–255) per mode: the mean over the image, the share of pixels off by more than 8, and
+ * the worst pixel. Measured over the three views (docs/volume.md): mean 0.13–0.22; worst 0.7–1.5 (trilinear), 0.7–5.7
+ * (hybrid); "nearest" flips a texel where a float32 sample lies on a cell face (worst 28.6, up to 0.26 % of pixels
+ * past 8). The GPU reads R16F texels and an RGBA8 table and marches in float32. The controls (the right mode at the
+ * wrong time, the earlier step alone, a third of a 3-hour step off; or the box clipped 6° elsewhere) measure mean
+ * 0.59–0.76 and 1.3–1.7 % past 8, or mean 19, so they fail.
+ */
+const TOLERANCE = {
+  nearest: { mean: 0.35, over8Ratio: 0.005, max: 255 },
+  trilinear: { mean: 0.35, over8Ratio: 0.005, max: 4 },
+  "trilinear-manual": { mean: 0.35, over8Ratio: 0.005, max: 4 },
+  hybrid: { mean: 0.35, over8Ratio: 0.005, max: 10 },
+};
+const MODES = Object.keys(TOLERANCE);
+
+let server;
+let chromium;
+const manifests = {};
+beforeAll(async () => {
+  manifests.sample = await makeSampleTiles("sample");
+  // The same storm model over 165° E – 165° W: the box and its textures cross the antimeridian.
+  manifests.antimeridian = await makeSampleTiles("antimeridian", { bbox: "165,5,195,30" });
+  server = await startServer();
+  chromium = await launchBrowser();
+});
+afterAll(async () => {
+  await chromium?.close();
+  await server?.close();
+});
+
+async function run(spec) {
+  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+    width: spec.width,
+    height: spec.height,
+  });
+  try {
+    await page.waitForFunction("window.sceneRunnerReady === true");
+    await page.addScriptTag({ type: "module", url: "/test/render/volume/reference-page.js" });
+    await page.waitForFunction("typeof window.runReference === 'function'");
+    const result = await page.evaluate((s) => window.runReference(s), spec);
+    return { ...result, problems };
+  } finally {
+    await page.close();
+  }
+}
+
+const VOLUME = {
+  stepVoxels: 0.5,
+  maximumSamples: 96,
+  earlyTerminationAlpha: 0.98,
+  valueRange: [0, 40],
+  opacityStops: [
+    { position: 0, opacity: 0.05 },
+    { position: 1, opacity: 0.5 },
+  ],
+};
+
+const UNIFORM_OPACITY = {
+  opacityStops: [
+    { position: 0, opacity: 0.15 },
+    { position: 1, opacity: 0.5 },
+  ],
+};
+
+describe.each([
+  ["oblique view", "sample", { longitude: 117.5, latitude: 5, height: 2.2e6, heading: 0, pitch: -40 }, {}],
+  [
+    "top view with a section",
+    "sample",
+    { longitude: 117.5, latitude: 20, height: 3.5e6 },
+    { clip: { west: 110, north: 26, maximumHeightM: 9000 } },
+  ],
+  [
+    "across the antimeridian, clipped at 172° W",
+    "antimeridian",
+    { longitude: 180, latitude: -2, height: 2.5e6, heading: 0, pitch: -45 },
+    { ...UNIFORM_OPACITY, clip: { east: -172 } },
+    // The storm is not in this domain (its wind is nearly uniform): the control moves the clip by 6° instead.
+    { east: -178 },
+  ],
+])("GPU matches the CPU reference: %s", (_name, tiles, camera, extra, controlClip) => {
+  let result;
+  beforeAll(async () => {
+    result = await run({
+      width: 96,
+      height: 72,
+      time: "2017-08-23T04:00:00Z",
+      camera,
+      manifest: manifests[tiles],
+      modes: MODES,
+      volume: { ...VOLUME, ...extra },
+      controlClip,
+    });
+  });
+
+  test("renders with no page error or WebGL error, blending two steps", () => {
+    expect(result.problems).toEqual([]);
+    expect(result.glError).toBe(0);
+    expect(result.weight).toBeCloseTo(1 / 3, 6);
+  });
+
+  test("the modes are different shader paths: nearest and hybrid images differ from trilinear's", () => {
+    if (controlClip) return expect(result.modeDifference.nearest).toBe(0); // a uniform field looks the same in all
+    expect(result.modeDifference.nearest).toBeGreaterThan(0.1);
+    expect(result.modeDifference.hybrid).toBeGreaterThan(0);
+  });
+
+  test.each(MODES)("%s: within tolerance of the CPU image, and the wrong time step is not", (mode) => {
+    const r = result.results[mode];
+    expect(r.coveredRatio).toBeGreaterThan(0.15);
+    expect(r.mean).toBeLessThanOrEqual(TOLERANCE[mode].mean);
+    expect(r.over8Ratio).toBeLessThanOrEqual(TOLERANCE[mode].over8Ratio);
+    expect(r.max).toBeLessThanOrEqual(TOLERANCE[mode].max);
+    expect(r.control.mean > TOLERANCE[mode].mean || r.control.over8Ratio > TOLERANCE[mode].over8Ratio).toBe(true);
+  });
+});

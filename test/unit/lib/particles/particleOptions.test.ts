@@ -1,0 +1,53 @@
+// Options: one DEFAULTS object, each option checked with a message naming it, what was expected and what came.
+import { DeveloperError } from "cesium";
+import {
+  PARTICLE_DEFAULTS,
+  PARTICLE_LIMITS,
+  checkOption,
+  resolveOptions,
+} from "../../../../lib/particles/particleOptions";
+
+test("resolveOptions fills every option from PARTICLE_DEFAULTS and keeps what is given", () => {
+  const resolved = resolveOptions({ field: {} as never, count: 100, integrator: "rk4" }, 5);
+  expect(resolved.count).toBe(100);
+  expect(resolved.integrator).toBe("rk4");
+  expect(resolved.speedFactor).toBe(PARTICLE_DEFAULTS.speedFactor);
+  expect(Object.keys(resolved).sort()).toEqual(Object.keys(PARTICLE_DEFAULTS).sort());
+  expect("field" in resolved).toBe(false);
+});
+
+test.each([
+  ["count", 0, /count must be a whole number in \[1, 1048576\], got 0/],
+  ["count", 10.5, /count must be a whole number/],
+  ["speedFactor", -1, /speedFactor must be a number in \[0, /],
+  ["integrator", "rk3", /integrator must be "euler", "rk2" or "rk4", got "rk3"/],
+  ["trailLength", 1, /trailLength must be a whole number in \[2, 64\]/],
+  ["lifetimeRangeS", [10, 5], /lifetimeRangeS must be \[minimum, maximum\]/],
+  ["levels", [0, 7], /levels must be 1 to 16 height indices in \[0, 4\]/],
+  ["levels", [], /levels must be/],
+  [
+    "colorRamp",
+    [
+      { speedMps: 5, color: "red" },
+      { speedMps: 1, color: "blue" },
+    ],
+    /speedMps ascending/,
+  ],
+  ["show", "yes", /show must be true or false, got "yes"/],
+  ["wallClockMs", 5, /wallClockMs must be a function/],
+  ["opacity", 2, /opacity must be a number in \[0, 1\], got 2/],
+] as const)("%s = %j is refused with a message naming it", (name, value, message) => {
+  expect(() => checkOption(name as never, value as never, 5)).toThrow(DeveloperError);
+  expect(() => checkOption(name as never, value as never, 5)).toThrow(message);
+});
+
+test("an unknown option is refused rather than ignored", () => {
+  expect(() => resolveOptions({ field: {} as never, cuont: 5 } as never, 5)).toThrow(/cuont must be a known option/);
+});
+
+test("every default passes its own check", () => {
+  for (const [name, value] of Object.entries(PARTICLE_DEFAULTS)) {
+    expect(checkOption(name as never, value as never, 1)).toBe(value);
+  }
+  expect(PARTICLE_DEFAULTS.levels.length).toBeLessThanOrEqual(PARTICLE_LIMITS.maximumLevels);
+});

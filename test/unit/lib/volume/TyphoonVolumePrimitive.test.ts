@@ -1,0 +1,152 @@
+import { jest } from "@jest/globals";
+import { DeveloperError, JulianDate, SceneMode } from "cesium";
+import { TyphoonField } from "../../../../lib/field/TyphoonField";
+import { WEBGL2_REQUIRED_MESSAGE } from "../../../../lib/cesium/webgl2";
+import { TyphoonVolumePrimitive } from "../../../../lib/volume/TyphoonVolumePrimitive";
+import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeDefaults";
+import { raymarchDefines, sameKey } from "../../../../lib/volume/volumeShaders";
+import type { FrameState } from "../../../../lib/cesium/private";
+import { goodManifest, response } from "../support/tileSet";
+
+async function makeField(): Promise<TyphoonField> {
+  return TyphoonField.fromUrl("https://example.test/set/manifest.json", {
+    fetch: async (url) =>
+      url.endsWith("manifest.json") ? response(200, JSON.stringify(goodManifest())) : response(404),
+  });
+}
+
+/** A frame state with nothing behind it: enough to see what update() does before it touches the GPU. */
+function frameState(overrides: { webgl2?: boolean; render?: boolean; pick?: boolean } = {}): FrameState {
+  return {
+    context: { webgl2: overrides.webgl2 ?? true, drawingBufferWidth: 96, drawingBufferHeight: 72 },
+    commandList: [],
+    passes: { render: overrides.render ?? true, pick: overrides.pick ?? false, depth: false },
+    time: JulianDate.fromIso8601("2017-08-22T01:00:00Z"),
+    mode: SceneMode.SCENE3D,
+    verticalExaggeration: 1,
+    verticalExaggerationRelativeHeight: 0,
+  } as unknown as FrameState;
+}
+
+let field: TyphoonField;
+beforeAll(async () => {
+  field = await makeField();
+});
+
+describe("TyphoonVolumePrimitive options", () => {
+  test("defaults come from VOLUME_DEFAULTS and the value range from the variable", () => {
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
+    expect(volume.interpolation).toBe(VOLUME_DEFAULTS.interpolation);
+    expect(volume.hybridSpacing).toBe(3);
+    expect(volume.stepVoxels).toBe(VOLUME_DEFAULTS.stepVoxels);
+    expect(volume.valueRange).toEqual([-20, 40]);
+    expect(volume.show).toBe(true);
+  });
+
+  test.each([
+    [{ variable: "speed" }, /variable must be one of the field's "u", got "speed"/],
+    [
+      { interpolation: "cubic" },
+      /interpolation must be one of "nearest", "trilinear", "trilinear-manual", "hybrid", got "cubic"/,
+    ],
+    [{ hybridSpacing: 0 }, /hybridSpacing must be an integer in \[1, 64\], got 0/],
+    [{ stepVoxels: -1 }, /stepVoxels must be a number/],
+    [{ maximumSamples: 2.5 }, /maximumSamples must be an integer/],
+    [{ earlyTerminationAlpha: 0 }, /earlyTerminationAlpha must be a number in \(0, 1\], got 0/],
+    [{ heightExaggeration: 0 }, /heightExaggeration/],
+    [{ valueRange: [5, 1] }, /valueRange must be \[min, max\] with finite min < max, got \[5,1\]/],
+    [{ clip: { south: 30, north: 10 } }, /clip.north must be ≥ clip.south \(30\), got 10/],
+    [{ clip: { top: 3 } }, /clip.top/],
+    [{ colorStops: [{ position: 0, color: "nope" }] }, /colorStops\[0\]\.color/],
+    [{ edges: { threshold: -1 } }, /edges.threshold/],
+    [{ silhouette: { exponent: 0 } }, /silhouette.exponent/],
+  ])("%j is a DeveloperError naming the option", (options, message) => {
+    expect(() => new TyphoonVolumePrimitive({ field, variable: "u", ...(options as object) })).toThrow(DeveloperError);
+    expect(() => new TyphoonVolumePrimitive({ field, variable: "u", ...(options as object) })).toThrow(message);
+  });
+
+  test("setters check their value too and keep the old one on error", () => {
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
+    expect(() => (volume.interpolation = "linear" as "nearest")).toThrow(/interpolation/);
+    expect(volume.interpolation).toBe("hybrid");
+    volume.interpolation = "nearest";
+    expect(volume.interpolation).toBe("nearest");
+    expect(() => (volume.clip = { minimumHeightM: 5000, maximumHeightM: 1000 })).toThrow(/clip.maximumHeightM/);
+    volume.edges = { enabled: true };
+    expect(volume.edges).toEqual({ ...VOLUME_DEFAULTS.edges, enabled: true });
+  });
+
+  test("earlyTerminationAlpha 1 (never early) is allowed", () => {
+    expect(new TyphoonVolumePrimitive({ field, variable: "u", earlyTerminationAlpha: 1 }).earlyTerminationAlpha).toBe(
+      1,
+    );
+  });
+
+  test("a missing field is a DeveloperError", () => {
+    expect(() => new TyphoonVolumePrimitive({} as never)).toThrow(/options.field must be a TyphoonField/);
+  });
+
+  test("the transfer-function table follows its stops at run time", () => {
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
+    expect(volume.transferFunctionTable[2]).toBe(255); // blue at the low end
+    volume.colorStops = [{ position: 0, color: "red" }];
+    expect(Array.from(volume.transferFunctionTable.subarray(0, 3))).toEqual([255, 0, 0]);
+  });
+});
+
+describe("TyphoonVolumePrimitive.update", () => {
+  test("without WebGL2 it throws the WebGL2 message", () => {
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
+    expect(() => volume.update(frameState({ webgl2: false }))).toThrow(WEBGL2_REQUIRED_MESSAGE);
+  });
+
+  test("hidden, or in a pick pass, it does nothing: no field request, no command", () => {
+    const spy = jest.spyOn(field, "getVolumeTextures");
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u", show: false });
+    const hidden = frameState();
+    volume.update(hidden);
+    volume.show = true;
+    const pick = frameState({ render: false, pick: true });
+    volume.update(pick);
+    expect(spy).not.toHaveBeenCalled();
+    expect(hidden.commandList.length + pick.commandList.length).toBe(0);
+    spy.mockRestore();
+  });
+
+  test("before the first textures arrive it pushes no command, and pick() answers undefined", () => {
+    const spy = jest.spyOn(field, "getVolumeTextures").mockReturnValue(undefined);
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
+    const state = frameState();
+    volume.update(state);
+    expect(spy).toHaveBeenCalledTimes(1);
+    expect(state.commandList).toEqual([]);
+    expect(volume.pick({ x: 10, y: 10 } as never)).toBeUndefined();
+    spy.mockRestore();
+  });
+
+  test("destroy() is idempotent and isDestroyed() reports it", () => {
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
+    expect(volume.destroy()).toBeUndefined();
+    expect(volume.isDestroyed()).toBe(true);
+    expect(volume.destroy()).toBeUndefined();
+  });
+});
+
+describe("shader key", () => {
+  test("the mode, silhouettes and log depth change the defines; the enum codes come from TypeScript", () => {
+    const base = { interpolation: "hybrid" as const, silhouette: false, logDepth: false };
+    const defines = raymarchDefines(base);
+    expect(defines).toContain("INTERPOLATION INTERPOLATION_HYBRID");
+    expect(defines).toContain("INTERPOLATION_TRILINEAR_MANUAL 2");
+    expect(defines).not.toContain("LOG_DEPTH_READ_ONLY");
+    expect(raymarchDefines({ ...base, logDepth: true, silhouette: true })).toEqual(
+      expect.arrayContaining(["LOG_DEPTH_READ_ONLY", "SILHOUETTE"]),
+    );
+    const modes = ["nearest", "trilinear", "trilinear-manual", "hybrid"] as const;
+    for (const a of modes)
+      for (const b of modes)
+        expect(sameKey({ ...base, interpolation: a }, { ...base, interpolation: b })).toBe(a === b);
+    expect(sameKey(base, { ...base, logDepth: true })).toBe(false);
+    expect(new Set(modes.map((interpolation) => raymarchDefines({ ...base, interpolation }).join("\n"))).size).toBe(4);
+  });
+});
