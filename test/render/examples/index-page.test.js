@@ -18,23 +18,40 @@ afterAll(async () => {
   await server?.close();
 });
 
-test("examples/index.html renders the offline globe with no page, console or network error", async () => {
+test("examples/index.html shows the fused demo offline: globe, volume and particles, with no page, console or network error", async () => {
   const { page, problems } = await openPage(chromium.browser, `${server.url}/examples/`, { width: 320, height: 240 });
   await page.waitForFunction(() => window.viewer?.scene.globe.tilesLoaded === true, { timeout: 120_000, polling: 500 });
-  // The sample tile set loaded and its times drive the clock.
-  await page.waitForFunction(() => window.field !== undefined, { timeout: 60_000 });
+  await page.waitForFunction(() => window.volume !== undefined && window.particles !== undefined, { timeout: 60_000 });
   expect(await page.evaluate(() => window.field.times[0])).toBe("2017-08-22T00:00:00Z");
-  const dataUrl = await page.evaluate(() => {
-    window.viewer.render();
-    return window.viewer.scene.canvas.toDataURL("image/png");
+  const result = await page.evaluate(async () => {
+    const { viewer, volume, particles } = window;
+    viewer.clock.shouldAnimate = false;
+    const grab = (showVolume, showParticles) => {
+      volume.show = showVolume;
+      particles.show = showParticles;
+      viewer.render();
+      return viewer.scene.canvas.toDataURL("image/png");
+    };
+    const bare = grab(false, false);
+    // Tiles stream in over a few frames; wait until each layer has drawn something.
+    let volumeOnly = bare;
+    let particlesOnly = bare;
+    for (let frame = 0; frame < 120 && (volumeOnly === bare || particlesOnly === bare); frame++) {
+      await new Promise((resolve) => setTimeout(resolve, 50));
+      volumeOnly = grab(true, false);
+      particlesOnly = grab(false, true);
+    }
+    return { bare, volumeOnly, particlesOnly, legend: document.getElementById("volume-legend").toDataURL() };
   });
-  const image = decodeDataUrl(dataUrl);
+  const image = decodeDataUrl(result.bare);
   // A drawn globe has land and sea: many distinct colours, not one clear colour.
   const colours = new Set();
   for (let i = 0; i < image.data.length; i += 4 * 7) {
     colours.add((image.data[i] << 16) | (image.data[i + 1] << 8) | image.data[i + 2]);
   }
   expect(colours.size).toBeGreaterThan(100);
+  expect(result.volumeOnly).not.toBe(result.bare);
+  expect(result.particlesOnly).not.toBe(result.bare);
   expect(await page.$eval("#message", (element) => element.hidden)).toBe(true);
   expect(problems).toEqual([]);
   await page.close();
