@@ -62,6 +62,17 @@ describe("what the goldens show", () => {
     expect(diffImages(rendered["oblique-jitter"].image, oblique, DEFAULT_TOLERANCE).ok).toBe(false);
   });
 
+  test("the latitude and height sections each cut the volume (paper Supplementary Fig. 5E–F)", async () => {
+    expect(diffImages(rendered["section-height"].image, rendered["oblique-view"].image, DEFAULT_TOLERANCE).ok).toBe(
+      false,
+    );
+    const spec = byName["section-latitude"];
+    const { clip: _clip, ...unclipped } = spec.options.volume;
+    const whole = await session.render({ ...spec, options: { ...spec.options, volume: unclipped } });
+    expect(whole.problems).toEqual([]);
+    expect(diffImages(whole.image, rendered["section-latitude"].image, DEFAULT_TOLERANCE).ok).toBe(false);
+  });
+
   test("edge enhancement changes the section, and only near the volume", () => {
     const result = diffImages(rendered["section-edges"].image, rendered.section.image, DEFAULT_TOLERANCE);
     expect(result.ok).toBe(false);
