@@ -129,7 +129,7 @@ function datasetDimensionNames(name, dataset, dimensions) {
 
 /**
  * The end-of-file address the HDF5 superblock records (format spec §II.A), so a cut download is
- * reported in one line before HDF5 prints its own error stack.
+ * is named as truncated, which HDF5 alone would report only as a failed read.
  * @param {Uint8Array} head the file's first bytes
  * @returns {number | null} null for superblock versions this check does not know
  */
@@ -178,7 +178,7 @@ export async function openNetCDF4InThisThread(path) {
   await h5wasm.ready;
   const file = new h5wasm.File(path, "r");
   // h5wasm does not throw when HDF5 fails to open a file; it hands back a negative id.
-  if (file.file_id < 0n) throw new DataError(path, "HDF5 could not open it (see the HDF5 messages above)");
+  if (file.file_id < 0n) throw new DataError(path, "HDF5 could not open it: not a readable HDF5/NetCDF4 file");
   try {
     return describe(path, file);
   } catch (error) {
