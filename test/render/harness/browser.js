@@ -51,7 +51,10 @@ export async function launchBrowser() {
 
 /**
  * Opens a page and records every page error, console error and failed request,
- * which the render tests treat as failures.
+ * which the render tests treat as failures. Recording stops when the page starts
+ * to close: closing aborts requests still in flight (imagery tiles), and those
+ * aborts are not the scene's failures (they once landed in a test's array between
+ * `page.close()` and its assertions).
  * @param {import("puppeteer-core").Browser} browser
  * @param {string} url
  * @param {{ width: number, height: number }} viewport
@@ -60,18 +63,23 @@ export async function openPage(browser, url, viewport) {
   const page = await browser.newPage();
   /** @type {string[]} */
   const problems = [];
-  page.on("pageerror", (error) =>
-    problems.push(`page error: ${error instanceof Error ? error.message : String(error)}`),
-  );
+  let closing = false;
+  const record = (/** @type {string} */ problem) => {
+    if (!closing) problems.push(problem);
+  };
+  page.on("pageerror", (error) => record(`page error: ${error instanceof Error ? error.message : String(error)}`));
   page.on("console", (message) => {
-    if (message.type() === "error") problems.push(`console error: ${message.text()}`);
+    if (message.type() === "error") record(`console error: ${message.text()}`);
   });
-  page.on("requestfailed", (request) =>
-    problems.push(`request failed: ${request.url()} ${request.failure()?.errorText}`),
-  );
+  page.on("requestfailed", (request) => record(`request failed: ${request.url()} ${request.failure()?.errorText}`));
   page.on("response", (response) => {
-    if (response.status() >= 400) problems.push(`HTTP ${response.status()}: ${response.url()}`);
+    if (response.status() >= 400) record(`HTTP ${response.status()}: ${response.url()}`);
   });
+  const close = page.close.bind(page);
+  page.close = async (options) => {
+    closing = true;
+    return close(options);
+  };
   await page.setViewport({ width: viewport.width, height: viewport.height, deviceScaleFactor: 1 });
   await page.goto(url, { waitUntil: "load" });
   return { page, problems };
