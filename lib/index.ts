@@ -55,6 +55,9 @@ export {
 export type { VolumeValues } from "./volume/cpuSampling";
 export { createLayout, updateLayout, type VolumeLayout } from "./volume/volumeLayout";
 export type { Ray, ShellBox } from "./volume/shellGeometry";
+export { ParticleVolumeFusion } from "./fusion/ParticleVolumeFusion";
+export type { FusedVolume, FusionResourceCounts } from "./fusion/ParticleVolumeFusion";
+export { DEFAULT_HEIGHT_EXAGGERATION } from "./fusion/drawnHeight";
 export { WindParticlePrimitive } from "./particles/WindParticlePrimitive";
 export type { ParticleSnapshot } from "./particles/WindParticlePrimitive";
 export { PARTICLE_DEFAULTS, PARTICLE_INTEGRATORS, PARTICLE_LIMITS } from "./particles/particleOptions";

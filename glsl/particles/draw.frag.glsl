@@ -1,10 +1,31 @@
-// Draw pass, fragment stage: the colour and opacity the vertex stage worked out, blended over the scene.
-// Needs nothing defined before it.
+// Draw pass, fragment stage: the colour and opacity the vertex stage worked out, premultiplied, into the shared
+// framebuffer of the fusion step with depth test and depth write (blended ONE, ONE_MINUS_SRC_ALPHA). Hidden where
+// the globe is in front: its depth texture holds the globe also when depthTestAgainstTerrain is off, and the
+// copied scene depth does not then. Nearly transparent fragments (the oldest ends of trails) are dropped, so that
+// they write no depth that would cut the volume behind them.
+// Needs LOG_DEPTH defined when the scene uses a logarithmic depth buffer (written by czm_writeLogDepth).
 in vec4 v_color;
 
+const float MINIMUM_ALPHA = 1.0 / 32.0;
+
+// This fragment's depth in the encoding of the depth buffer and of czm_globeDepthTexture.
+float fragmentDepth() {
+#ifdef LOG_DEPTH
+  return log2(v_depthFromNearPlusOne) * czm_oneOverLog2FarDepthFromNearPlusOne;
+#else
+  return gl_FragCoord.z;
+#endif
+}
+
 void main() {
-  if (v_color.a <= 0.0) {
+  if (v_color.a < MINIMUM_ALPHA) {
     discard;
   }
-  out_FragColor = v_color;
+  vec2 screen = (gl_FragCoord.xy - czm_viewport.xy) / czm_viewport.zw;
+  float globeDepth = czm_unpackDepth(texture(czm_globeDepthTexture, screen));
+  if (globeDepth > 0.0 && globeDepth < 1.0 && fragmentDepth() > globeDepth) {
+    discard;
+  }
+  out_FragColor = vec4(v_color.rgb * v_color.a, v_color.a);
+  czm_writeLogDepth();
 }

@@ -5,6 +5,8 @@
 // Needs defined before it: TRAIL_LENGTH (stored points), SUBDIVISIONS (quads per trail segment: 1, or more
 // with SMOOTH_TRAILS, which follows piecewise quadratic Bezier curves through the points, Eq. 11).
 // Instances per particle: 1 + TRAIL_LENGTH * SUBDIVISIONS; a_corner = (end 0/1, side -1/+1).
+// Drawn by the fusion step into the shared framebuffer (lib/fusion/): with LOG_DEPTH defined it writes Cesium's
+// log depth itself (czm_vertexLogDepth here, czm_writeLogDepth in the fragment stage), as no derived command runs.
 
 in vec2 a_corner;
 
@@ -20,7 +22,8 @@ uniform float u_headSlot;
 uniform float u_widthPx;
 uniform float u_headLengthPx;
 uniform float u_opacity;
-uniform float u_heightExaggeration;
+// Drawn height = x * data height + y (the volume's mapping: exaggeration, then the scene's).
+uniform vec2 u_heightMap;
 
 out vec4 v_color;
 
@@ -36,7 +39,7 @@ vec3 toWorld(vec3 lonLatHeight) {
   vec3 normal = vec3(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
   vec3 k = WGS84_RADII_SQUARED * normal;
   float gamma = sqrt(dot(normal, k));
-  return k / gamma + normal * (lonLatHeight.z * u_heightExaggeration);
+  return k / gamma + normal * (lonLatHeight.z * u_heightMap.x + u_heightMap.y);
 }
 
 // Point j of the particle's polyline: 0 = the current position, j >= 1 = the j-th newest stored point.
@@ -85,7 +88,7 @@ vec4 offsetQuad(vec4 clipFrom, vec4 clipTo, float widthPx) {
 
 const vec4 CULLED = vec4(2.0, 2.0, 2.0, 1.0);
 
-void main() {
+void drawParticle() {
   int particle = gl_InstanceID / INSTANCES_PER_PARTICLE;
   int piece = gl_InstanceID - particle * INSTANCES_PER_PARTICLE;
   particleTexel = ivec2(particle - (particle / int(u_textureWidth)) * int(u_textureWidth), particle / int(u_textureWidth));
@@ -153,4 +156,9 @@ void main() {
   }
   gl_Position = offsetQuad(clipFrom, clipTo, widthPx);
   v_color = vec4(rampColor, alpha);
+}
+
+void main() {
+  drawParticle();
+  czm_vertexLogDepth();
 }

@@ -4,12 +4,16 @@
 // alpha'_{i+1} = alpha'_i + (1 - alpha'_i) alpha_i). Stops at the globe (its depth
 // texture, else the ellipsoid). Writes premultiplied RGBA at every pixel (zero off the volume, so the offscreen
 // target of the edge pass needs no clear).
+// Fused (FUSION), each ray also stops at the shared framebuffer's depth (the nearest particle or opaque surface)
+// and covers only this frustum's slab; with FUSION_COMPOSITE it ends blended over the particle colour (Eq. 12),
+// at every pixel, since this pass is then what puts the particles on screen.
 //
 // Expects, defined before it (from lib/volume/volumeShaders.ts):
 //   INTERPOLATION_NEAREST/TRILINEAR/TRILINEAR_MANUAL/HYBRID (codes), INTERPOLATION (one of them)
 //   HEIGHT_TABLE_SIZE, TRANSFER_FUNCTION_SIZE, ELLIPSOID_* (see shell.glsl)
-//   optional SILHOUETTE; LOG_DEPTH_READ_ONLY with log depth
-// and glsl/common/shell.glsl and glsl/volume/sampling.glsl included after the uniforms below.
+//   optional SILHOUETTE, FUSION, FUSION_COMPOSITE; LOG_DEPTH_READ_ONLY with log depth
+// and glsl/common/shell.glsl, glsl/volume/sampling.glsl and glsl/fusion/fusion.glsl (FUSION) included after
+// the uniforms below.
 
 uniform sampler3D u_volume0;
 uniform sampler3D u_volume1;
@@ -34,6 +38,18 @@ uniform vec2 u_silhouette;
 
 #include_shell
 #include_sampling
+#ifdef FUSION
+#include_fusion
+#endif
+
+// The pass's output: the volume alone, or fused over the particles.
+vec4 finish(vec4 volume) {
+#ifdef FUSION_COMPOSITE
+    return fuse(volume, particleColor());
+#else
+    return volume;
+#endif
+}
 
 float heightTableAt(int i) {
     return u_heightTable[i / 4][i - 4 * (i / 4)];
@@ -114,13 +130,18 @@ void main() {
 
     vec2 interval;
     if (!shellInterval(originWC, directionWC, u_box, u_boxHeights, interval)) {
-        out_FragColor = vec4(0.0);
+        out_FragColor = finish(vec4(0.0));
         return;
     }
     float tEnter = interval.x;
     float tExit = min(interval.y, globeDistance(originWC, directionWC, originEC, directionEC));
+#ifdef FUSION
+    vec2 slab = frustumInterval(originEC, directionEC);
+    tEnter = max(tEnter, slab.x);
+    tExit = min(min(tExit, slab.y), fusionDistance(originEC, directionEC));
+#endif
     if (!(tExit > tEnter)) {
-        out_FragColor = vec4(0.0);
+        out_FragColor = finish(vec4(0.0));
         return;
     }
 
@@ -168,5 +189,5 @@ void main() {
         accumulated += vec4(sampleColor.rgb * weight, weight);
         if (accumulated.a >= u_march.y) break;
     }
-    out_FragColor = accumulated;
+    out_FragColor = finish(accumulated);
 }

@@ -86,6 +86,7 @@ export interface Texture3D extends Destroyable {
 export interface Framebuffer extends Destroyable {
   getColorTexture(index: number): Texture;
   readonly depthTexture: Texture | undefined;
+  readonly depthStencilTexture: Texture | undefined;
   readonly numberOfColorAttachments: number;
 }
 
@@ -131,6 +132,7 @@ export interface ComputeCommand {
 }
 
 export interface ClearCommand {
+  execute(context: Context, passState?: unknown): void;
   color: Cesium.Color | undefined;
   depth: number | undefined;
   framebuffer: Framebuffer | undefined;
@@ -218,6 +220,7 @@ interface PrivateCesium {
     readonly VOXELS: number;
     readonly OPAQUE: number;
     readonly TRANSLUCENT: number;
+    readonly GAUSSIAN_SPLATS: number;
     readonly OVERLAY: number;
   };
   ContextLimits: {
@@ -228,8 +231,13 @@ interface PrivateCesium {
   TextureMinificationFilter: { NEAREST: number; LINEAR: number };
   TextureMagnificationFilter: { NEAREST: number; LINEAR: number };
   TextureWrap: { CLAMP_TO_EDGE: number; REPEAT: number };
-  PixelFormat: { readonly RED: number; readonly RGBA: number };
-  PixelDatatype: { readonly HALF_FLOAT: number; readonly FLOAT: number; readonly UNSIGNED_BYTE: number };
+  PixelFormat: { readonly RED: number; readonly RGBA: number; readonly DEPTH_STENCIL: number };
+  PixelDatatype: {
+    readonly HALF_FLOAT: number;
+    readonly FLOAT: number;
+    readonly UNSIGNED_BYTE: number;
+    readonly UNSIGNED_INT_24_8: number;
+  };
 }
 
 const privateCesium = Cesium as unknown as PrivateCesium;
@@ -331,4 +339,83 @@ export function readFloatTexture(context: Context, texture: Texture, result: Flo
   gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
   gl.deleteFramebuffer(framebuffer);
   return result;
+}
+
+// ---------------------------------------------------------------------------
+// Fusion (lib/fusion/): one step per frustum after the OPAQUE pass that runs
+// the fused draws in a fixed order, and the scene depth copied into a texture.
+// ---------------------------------------------------------------------------
+
+/** `passState`: Cesium's per-pass state; `framebuffer` undefined means the canvas. */
+export interface PassState {
+  readonly framebuffer: Framebuffer | undefined;
+}
+
+/**
+ * The pass the fused layers draw in: the first one after Pass.OPAQUE that Cesium executes plainly (sorted by
+ * bounding-volume centre, no derived OIT or log-depth commands for a ClearCommand). Cesium executes it in every
+ * frustum after the opaque primitives, so the depth buffer then holds the globe, 3D Tiles, models and entities.
+ */
+export const FUSION_PASS: number = privateCesium.Pass.GAUSSIAN_SPLATS;
+
+/** The step {@link createFusionStep} returns: pushed onto `frameState.commandList` once per frame. */
+export interface FusionStep {
+  pass: number;
+  owner: unknown;
+  boundingVolume: Cesium.BoundingSphere;
+  cull: boolean;
+  occlude: boolean;
+  executeInClosestFrustum: boolean;
+}
+
+/**
+ * A command that Cesium executes in {@link FUSION_PASS} of every frustum its bounding sphere overlaps and that
+ * calls `run(context, passState)`. It is a ClearCommand so that Scene.executeCommand calls its `execute` at once
+ * (no derived commands); inside, the caller executes its DrawCommands in the order fusion needs, which the
+ * pass's sort by distance could not promise for commands of two primitives.
+ */
+export function createFusionStep(
+  owner: unknown,
+  boundingVolume: Cesium.BoundingSphere,
+  run: (context: Context, passState: PassState) => void,
+): FusionStep {
+  const ClearCommandClass = privateCesium.ClearCommand as unknown as new () => FusionStep & {
+    execute(context: Context, passState: PassState): void;
+  };
+  const step = new ClearCommandClass();
+  step.pass = FUSION_PASS;
+  step.owner = owner;
+  step.boundingVolume = boundingVolume;
+  step.cull = true;
+  step.occlude = true;
+  // Every frustum: each one composites the part of the rays inside it (see glsl/fusion/fusion.glsl).
+  step.executeInClosestFrustum = false;
+  step.execute = run;
+  return step;
+}
+
+/** Executes a DrawCommand now, with its own framebuffer or the pass's (no derived commands). */
+export function executeDraw(command: DrawCommand, context: Context, passState: PassState): void {
+  (command as unknown as { execute(context: Context, passState: PassState): void }).execute(context, passState);
+}
+
+/**
+ * Copies the depth buffer the scene is drawing into (the canvas, or Cesium's scene framebuffer, multisampled or
+ * not) into `target`'s DEPTH24_STENCIL8 attachment with `blitFramebuffer`; an MSAA source is resolved on the way.
+ * Restores the framebuffer binding Cesium believes current and the scissor test, since Cesium caches both.
+ */
+export function copySceneDepth(context: Context, passState: PassState, target: Framebuffer): void {
+  const gl = context._gl as WebGL2RenderingContext;
+  const handle = (framebuffer: Framebuffer | undefined) =>
+    framebuffer === undefined ? null : (framebuffer as unknown as { _framebuffer: WebGLFramebuffer })._framebuffer;
+  const width = context.drawingBufferWidth;
+  const height = context.drawingBufferHeight;
+  const scissor = gl.isEnabled(gl.SCISSOR_TEST);
+  if (scissor) gl.disable(gl.SCISSOR_TEST);
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, handle(passState.framebuffer));
+  gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, handle(target));
+  gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.DEPTH_BUFFER_BIT, gl.NEAREST);
+  const current = (context as unknown as { _currentFramebuffer: Framebuffer | undefined })._currentFramebuffer;
+  gl.bindFramebuffer(gl.FRAMEBUFFER, handle(current));
+  if (scissor) gl.enable(gl.SCISSOR_TEST);
 }

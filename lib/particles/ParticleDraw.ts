@@ -17,6 +17,7 @@ import {
   RenderState,
   Sampler,
   ShaderProgram,
+  ShaderSource,
   Texture,
   TextureMagnificationFilter,
   TextureMinificationFilter,
@@ -48,15 +49,15 @@ export class DrawParameters {
   widthPx = 1;
   headLengthPx = 3;
   opacity = 1;
-  heightExaggeration = 1;
+  /** Drawn height = x · data height + y (the volume's mapping). */
+  readonly heightMap = new Cartesian2(1, 0);
   headSlot = 0;
   readonly speedRangeMps = new Cartesian2(0, 1);
 }
 
 /**
- * The particles' one draw (heads and trails in one instanced DrawCommand), in Pass.OPAQUE after the globe with
- * an ordinary depth test and no depth write. It is the single place that decides where particles are drawn,
- * so a later fusion pass can redirect it.
+ * The particles' one draw (heads and trails in one instanced DrawCommand). The fusion step (lib/fusion/) runs it
+ * into the shared framebuffer, depth-tested against the scene's depth and writing its own, premultiplied.
  */
 export class ParticleDraw {
   readonly params = new DrawParameters();
@@ -64,20 +65,23 @@ export class ParticleDraw {
   private program: ShaderProgramType | undefined;
   private builtTrailLength = 0;
   private builtSmooth = false;
+  private builtLogDepth = false;
   private vertexArray: VertexArray | undefined;
   private rampTexture: TextureType | undefined;
   private readonly rampTexels = new Uint8Array(RAMP_TEXELS * 4);
   private renderState: RenderStateType | undefined;
   private textures: ParticleTextures | undefined;
-  private readonly boundingSphere = new BoundingSphere();
+  /** Bounds of every drawn particle position (the fusion step's culling uses it). */
+  readonly boundingSphere = new BoundingSphere();
   private boundsSeen: VolumeBounds | undefined;
-  private exaggerationSeen = Number.NaN;
+  private readonly heightMapSeen = new Cartesian2(Number.NaN, Number.NaN);
 
   constructor(owner: unknown) {
     const p = this.params;
     const t = () => this.textures;
     this.command = new DrawCommand({
       owner,
+      // Run by the fusion step, not binned by Cesium; the pass only names where it belongs.
       pass: Pass.OPAQUE,
       primitiveType: PrimitiveType.TRIANGLES,
       count: 6,
@@ -96,7 +100,7 @@ export class ParticleDraw {
         u_widthPx: () => p.widthPx,
         u_headLengthPx: () => p.headLengthPx,
         u_opacity: () => p.opacity,
-        u_heightExaggeration: () => p.heightExaggeration,
+        u_heightMap: () => p.heightMap,
       },
     });
   }
@@ -130,24 +134,34 @@ export class ParticleDraw {
 
   /**
    * Makes the command ready to draw `count` particles from `textures`. Performance: compiles the draw shader
-   * only when the trail length or smoothing changed; otherwise sets a few fields.
+   * only when the trail length, smoothing or log depth changed; otherwise sets a few fields.
    */
-  prepare(context: Context, textures: ParticleTextures, count: number, smooth: boolean, bounds: VolumeBounds): void {
+  prepare(
+    context: Context,
+    textures: ParticleTextures,
+    count: number,
+    smooth: boolean,
+    logDepth: boolean,
+    bounds: VolumeBounds,
+  ): void {
     this.textures = textures;
     const subdivisions = smooth ? SMOOTH_SUBDIVISIONS : 1;
-    const stale = textures.trailLength !== this.builtTrailLength || smooth !== this.builtSmooth;
+    const stale =
+      textures.trailLength !== this.builtTrailLength || smooth !== this.builtSmooth || logDepth !== this.builtLogDepth;
     if (stale || this.program === undefined) {
       this.program?.destroy();
+      const vertexDefines = [`TRAIL_LENGTH ${textures.trailLength}`, `SUBDIVISIONS ${subdivisions}`];
+      if (smooth) vertexDefines.push("SMOOTH_TRAILS");
+      const depthDefines = logDepth ? ["LOG_DEPTH"] : [];
       this.program = ShaderProgram.fromCache({
         context,
-        vertexShaderSource: `#define TRAIL_LENGTH ${textures.trailLength}\n#define SUBDIVISIONS ${subdivisions}\n${
-          smooth ? "#define SMOOTH_TRAILS\n" : ""
-        }${drawVert}`,
-        fragmentShaderSource: drawFrag,
+        vertexShaderSource: new ShaderSource({ sources: [drawVert], defines: [...vertexDefines, ...depthDefines] }),
+        fragmentShaderSource: new ShaderSource({ sources: [drawFrag], defines: depthDefines }),
         attributeLocations: { a_corner: 0 },
       });
       this.builtTrailLength = textures.trailLength;
       this.builtSmooth = smooth;
+      this.builtLogDepth = logDepth;
     }
     if (this.vertexArray === undefined) {
       const corners = Buffer.createVertexBuffer({ context, typedArray: CORNERS, usage: BufferUsage.STATIC_DRAW });
@@ -156,9 +170,9 @@ export class ParticleDraw {
       ]);
     }
     this.renderState ??= RenderState.fromCache({
-      depthTest: { enabled: true, func: DepthFunction.LESS_OR_EQUAL },
-      depthMask: false,
-      blending: BlendingState.ALPHA_BLEND,
+      depthTest: { enabled: true, func: DepthFunction.LESS },
+      depthMask: true,
+      blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,
     });
     this.updateBoundingSphere(bounds);
     const command = this.command;
@@ -169,15 +183,15 @@ export class ParticleDraw {
   }
 
   private updateBoundingSphere(bounds: VolumeBounds): void {
-    const exaggeration = this.params.heightExaggeration;
-    if (bounds === this.boundsSeen && exaggeration === this.exaggerationSeen) return;
+    const map = this.params.heightMap;
+    if (bounds === this.boundsSeen && Cartesian2.equals(map, this.heightMapSeen)) return;
     this.boundsSeen = bounds;
-    this.exaggerationSeen = exaggeration;
+    Cartesian2.clone(map, this.heightMapSeen);
     const points: Cartesian3[] = [];
     for (const lon of [bounds.west, (bounds.west + bounds.east) / 2, bounds.east]) {
       for (const lat of [bounds.south, (bounds.south + bounds.north) / 2, bounds.north]) {
         for (const h of [bounds.minimumHeightM, bounds.maximumHeightM]) {
-          points.push(Cartesian3.fromDegrees(lon, lat, h * exaggeration));
+          points.push(Cartesian3.fromDegrees(lon, lat, h * map.x + map.y));
         }
       }
     }

@@ -127,6 +127,14 @@ export class ParticleTextures {
     this.readIndex = 1 - this.readIndex;
   }
 
+  /** Overwrites the current state (one texel per particle, width × height × 4 floats each). */
+  upload(position: Float32Array, velocity: Float32Array, state: Float32Array): void {
+    const { read, width, height } = this;
+    read.position.copyFrom({ source: { width, height, arrayBufferView: position } });
+    read.velocity.copyFrom({ source: { width, height, arrayBufferView: velocity } });
+    read.state.copyFrom({ source: { width, height, arrayBufferView: state } });
+  }
+
   /** GPU bytes held. */
   get sizeInBytes(): number {
     return 16 * this.width * this.height * (6 + this.trailLength);

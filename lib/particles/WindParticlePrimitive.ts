@@ -1,5 +1,7 @@
 import { DeveloperError, RuntimeError } from "cesium";
 import { createOncePerFrameCommand, readFloatTexture, type Context, type FrameState } from "../cesium/private";
+import { drawnHeightMap } from "../fusion/drawnHeight";
+import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import { assertWebGL2 } from "../cesium/webgl2";
 import { toTimeMs } from "../field/fieldTime";
 import type { TyphoonField } from "../field/TyphoonField";
@@ -65,6 +67,8 @@ export class WindParticlePrimitive {
   /** True while the particles move or wait for the field's first textures: frames are wanted. */
   private wantsFrames = false;
   private readonly requestNextFrame = (): boolean => this.wantsFrames && this.opts.requestRenderWhileAnimating;
+  private readonly explicitFusion: ParticleVolumeFusion | undefined;
+  private fusion: ParticleVolumeFusion | undefined;
   private destroyed = false;
 
   /**
@@ -79,6 +83,10 @@ export class WindParticlePrimitive {
     this.field = options.field;
     this.names = windVariablesOf(options.field);
     this.opts = resolveOptions(options, options.field.grid.heights.length);
+    if (options.fusionGroup !== undefined && !(options.fusionGroup instanceof ParticleVolumeFusion)) {
+      throw new DeveloperError("WindParticlePrimitive: options.fusionGroup must be a ParticleVolumeFusion.");
+    }
+    this.explicitFusion = options.fusionGroup;
     this.passes = new SimulationPasses(this);
     this.draw = new ParticleDraw(this);
   }
@@ -108,7 +116,7 @@ export class WindParticlePrimitive {
    * respawn; `seed` and `levels` respawn; `integrator`, `verticalMotion` and `smoothTrails` recompile one shader
    * on the next frame; `colorRamp` re-uploads 1 KiB; the rest are uniforms.
    */
-  setOptions(options: Partial<Omit<WindParticleOptions, "field">>): void {
+  setOptions(options: Partial<Omit<WindParticleOptions, "field" | "fusionGroup">>): void {
     this.checkNotDestroyed("setOptions");
     const heightCount = this.field.grid.heights.length;
     const next = { ...this.opts };
@@ -161,6 +169,8 @@ export class WindParticlePrimitive {
     if (!context.colorBufferFloat) throw new RuntimeError(COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE);
     if (this.context !== undefined) this.releaseGpu();
     this.context = context;
+    this.fusion = this.explicitFusion ?? ParticleVolumeFusion.forContext(context);
+    this.fusion.retain();
   }
 
   private ensureResources(context: Context, withW: boolean): ParticleTextures {
@@ -231,16 +241,54 @@ export class WindParticlePrimitive {
     p.w1 = wind.w?.texture1;
   }
 
-  /** The one place that queues the particles' draw. */
+  /** The one place that queues the particles' draw: into the fusion group's shared framebuffer. */
   private queueDraw(fs: FrameState, context: Context, textures: ParticleTextures): void {
     const d = this.draw.params;
     d.widthPx = this.opts.widthPx;
     d.headLengthPx = this.opts.headLengthPx;
     d.opacity = this.opts.opacity;
-    d.heightExaggeration = this.opts.heightExaggeration;
+    drawnHeightMap(
+      this.opts.heightExaggeration,
+      fs.verticalExaggeration,
+      fs.verticalExaggerationRelativeHeight,
+      d.heightMap,
+    );
     d.headSlot = this.headSlot;
-    this.draw.prepare(context, textures, this.opts.count, this.opts.smoothTrails, this.wind.u!.bounds);
-    fs.commandList.push(this.draw.command);
+    const { opts } = this;
+    this.draw.prepare(context, textures, opts.count, opts.smoothTrails, fs.useLogDepth, this.wind.u!.bounds);
+    this.fusion!.submitParticles(fs, this.draw.command, this.draw.boundingSphere);
+  }
+
+  /**
+   * Puts the first `positions.length / 3` particles at explicit (longitude °, latitude °, data height m) places,
+   * alive, half-way through a lifetime of `lifetimeS`, and parks the rest unplaced. For deterministic figures and
+   * probe tests: with `speedFactor: 0` they stay there. Call after the first frame that drew the particles.
+   * @throws DeveloperError before that frame, or for more positions than `count`.
+   */
+  placeParticles(positions: ArrayLike<number>, lifetimeS = 86400): void {
+    this.checkNotDestroyed("placeParticles");
+    const textures = this.textures;
+    if (textures === undefined) {
+      throw new DeveloperError("WindParticlePrimitive.placeParticles: call it after the first frame drew particles.");
+    }
+    const placed = positions.length / 3;
+    if (!Number.isInteger(placed) || placed > this.opts.count) {
+      throw new DeveloperError(
+        `WindParticlePrimitive.placeParticles: positions must hold (lon, lat, height) triples, at most count = ${this.opts.count}; got ${positions.length} numbers.`,
+      );
+    }
+    const texels = textures.width * textures.height;
+    const position = new Float32Array(texels * 4);
+    const velocity = new Float32Array(texels * 4);
+    const state = new Float32Array(texels * 4);
+    for (let i = 0; i < placed; i++) {
+      position.set([positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1], 4 * i);
+      // Heading east at 1 m/s: the head points somewhere and the ramp colours it by its speed.
+      velocity.set([1, 0, 0, 1], 4 * i);
+      // Birth −2 matches no stored trail point (those hold births ≥ 1, or −1), so a placed particle has no trail.
+      state.set([lifetimeS / 2, lifetimeS, -2, 1], 4 * i);
+    }
+    textures.upload(position, velocity, state);
   }
 
   /**
@@ -276,6 +324,8 @@ export class WindParticlePrimitive {
     this.freeTextures();
     this.passes.destroy();
     this.draw.destroy();
+    this.fusion?.release();
+    this.fusion = undefined;
     this.rampDirty = true;
   }
 

@@ -1,5 +1,7 @@
 import { DeveloperError } from "cesium";
 import type { TyphoonField } from "../field/TyphoonField";
+import { DEFAULT_HEIGHT_EXAGGERATION } from "../fusion/drawnHeight";
+import type { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 
 /** How a particle's position is advanced over one step (see docs/particles.md for cost and error). */
 export type ParticleIntegrator = "euler" | "rk2" | "rk4";
@@ -38,10 +40,12 @@ export interface WindParticleOptions {
   readonly opacity?: number;
   readonly requestRenderWhileAnimating?: boolean;
   readonly wallClockMs?: () => number;
+  /** The shared depth framebuffer to fuse through; default: the one of the scene's context, which volumes join too. */
+  readonly fusionGroup?: ParticleVolumeFusion;
 }
 
 /** Resolved options, as the primitive keeps them. */
-export type ResolvedParticleOptions = Required<Omit<WindParticleOptions, "field">>;
+export type ResolvedParticleOptions = Required<Omit<WindParticleOptions, "field" | "fusionGroup">>;
 
 /**
  * The defaults of {@link WindParticleOptions}: one place, mirrored in docs/particles.md.
@@ -71,7 +75,7 @@ export const PARTICLE_DEFAULTS: Readonly<ResolvedParticleOptions> = Object.freez
   /** Integrate the field's vertical wind `w` (m/s) where it has one; otherwise particles keep their height. */
   verticalMotion: false,
   /** Drawn height = height above the ellipsoid × this; use the volume's exaggeration so the two line up. */
-  heightExaggeration: 1,
+  heightExaggeration: DEFAULT_HEIGHT_EXAGGERATION,
   /** "euler" (the paper), "rk2" (midpoint) or "rk4". Changing it rebuilds the update shader. */
   integrator: "rk2" as ParticleIntegrator,
   /** Seed of the particles' random numbers (spawn places, lifetimes, drops); same seed and steps, same run. */
@@ -239,7 +243,7 @@ function checkRamp(v: unknown): void {
 export function resolveOptions(options: WindParticleOptions, heightCount: number): ResolvedParticleOptions {
   const resolved = { ...PARTICLE_DEFAULTS } as Record<string, unknown>;
   for (const key of Object.keys(options)) {
-    if (key === "field") continue;
+    if (key === "field" || key === "fusionGroup") continue;
     const name = key as keyof ResolvedParticleOptions;
     const value = (options as unknown as Record<string, unknown>)[key];
     if (value === undefined) continue;

@@ -23,9 +23,10 @@ import { pickVolume, type VolumePickResult } from "./volumePick";
 import { VolumeRenderer } from "./VolumeRenderer";
 import type { RaymarchShaderKey } from "./volumeShaders";
 import { VolumeUniforms, type MarchUniformInput } from "./volumeUniforms";
+import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 
 const scratchSize: [number, number, number] = [1, 1, 1];
-const scratchKey: RaymarchShaderKey = { interpolation: "hybrid", silhouette: false, logDepth: false };
+const scratchKey: RaymarchShaderKey = { interpolation: "hybrid", silhouette: false, logDepth: false, fusion: "off" };
 const scratchMarch: MarchUniformInput = {
   stepVoxels: 0,
   earlyTerminationAlpha: 1,
@@ -74,6 +75,10 @@ export class TyphoonVolumePrimitive {
   private edgeRgb: number[];
   private silhouetteOptions: SilhouetteOptions;
   private pickThreshold: number;
+  private fused: boolean;
+  private lambda: number;
+  private readonly explicitFusion: ParticleVolumeFusion | undefined;
+  private fusionGroup: ParticleVolumeFusion | undefined;
   private readonly table = new Uint8Array(TRANSFER_FUNCTION_SIZE * 4);
   private tableDirty = true;
   private readonly layout = createLayout();
@@ -130,6 +135,34 @@ export class TyphoonVolumePrimitive {
     this.silhouetteOptions = { ...d.silhouette };
     this.silhouette = options.silhouette ?? {};
     this.pickThreshold = check.checkNumber("pickOpacity", options.pickOpacity ?? d.pickOpacity, 0, 1, true);
+    this.fused = check.checkBoolean("fusion", options.fusion ?? d.fusion);
+    this.lambda = check.checkNumber("fusionLambda", options.fusionLambda ?? d.fusionLambda, 0, 1);
+    if (options.fusionGroup !== undefined && !(options.fusionGroup instanceof ParticleVolumeFusion)) {
+      throw new DeveloperError("TyphoonVolumePrimitive: options.fusionGroup must be a ParticleVolumeFusion.");
+    }
+    this.explicitFusion = options.fusionGroup;
+  }
+
+  /**
+   * Whether the volume fuses with the particles (paper §3.3): each ray stops at the nearest particle or opaque
+   * surface and the volume blends over the particle colour. False reproduces the plain overlay, particles drawn
+   * over the volume everywhere (the paper's Fig. 14 and Supplementary Fig. 8A).
+   */
+  get fusion(): boolean {
+    return this.fused;
+  }
+
+  set fusion(value: boolean) {
+    this.fused = check.checkBoolean("fusion", value);
+  }
+
+  /** λ of Eq. 12, in [0, 1]; see {@link VOLUME_DEFAULTS}.fusionLambda. */
+  get fusionLambda(): number {
+    return this.lambda;
+  }
+
+  set fusionLambda(value: number) {
+    this.lambda = check.checkNumber("fusionLambda", value, 0, 1);
   }
 
   /** Resampling mode; see {@link InterpolationMode}. */
@@ -328,7 +361,19 @@ export class TyphoonVolumePrimitive {
       this.interpolationMode === "trilinear" && !textures.linear ? "trilinear-manual" : this.interpolationMode;
     scratchKey.silhouette = this.silhouetteOptions.enabled;
     scratchKey.logDepth = frameState.useLogDepth;
-    this.renderer.queue(frameState, scratchKey, this.edgeOptions.enabled);
+    const fusion = this.fused ? this.joinFusion(frameState) : undefined;
+    scratchKey.fusion = fusion === undefined ? "off" : this.edgeOptions.enabled ? "depth" : "composite";
+    u.fusionLambda = this.lambda;
+    this.renderer.queue(frameState, scratchKey, this.edgeOptions.enabled, fusion, this.boundingSphere);
+  }
+
+  /** The fusion group, joined on the first fused frame (released by destroy). */
+  private joinFusion(frameState: FrameState): ParticleVolumeFusion {
+    if (this.fusionGroup === undefined) {
+      this.fusionGroup = this.explicitFusion ?? ParticleVolumeFusion.forContext(frameState.context);
+      this.fusionGroup.retain();
+    }
+    return this.fusionGroup;
   }
 
   /** True after {@link destroy}. */
@@ -341,6 +386,8 @@ export class TyphoonVolumePrimitive {
     if (this.destroyed) return undefined;
     this.destroyed = true;
     this.renderer.destroy();
+    this.fusionGroup?.release();
+    this.fusionGroup = undefined;
     return undefined;
   }
 

@@ -6,9 +6,11 @@
  *
  * Pass order in a frame: ray march (into the offscreen target when edges are on,
  * else straight into the scene) → edges (offscreen image over the scene).
- * Both are full-screen quads in Pass.VOXELS, executeInClosestFrustum, no depth
- * test or write, premultiplied-alpha blending: after the globe, so the globe
- * depth texture is valid, as Cesium's voxels do.
+ * Both are full-screen quads, no depth test or write, premultiplied-alpha
+ * blending. Fused (the default), the fusion step (lib/fusion/) runs them after
+ * the opaque primitives in every frustum, and the last of them blends the volume
+ * over the particles; unfused, they sit in Pass.VOXELS, executeInClosestFrustum,
+ * after the globe so its depth texture is valid, as Cesium's voxels do.
  */
 import { BlendingState, BoundingSphere, PrimitiveType } from "cesium";
 import {
@@ -30,6 +32,7 @@ import {
 } from "../cesium/private";
 import { TRANSFER_FUNCTION_SIZE } from "./volumeDefaults";
 import { createEdgesProgram, createRaymarchProgram, sameKey, type RaymarchShaderKey } from "./volumeShaders";
+import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import type { VolumeUniforms } from "./volumeUniforms";
 
 /** The resources alive now, for leak tests. */
@@ -44,9 +47,17 @@ export class VolumeRenderer {
   private table: ReturnType<typeof createTableTexture> | undefined;
   private raymarchProgram: ShaderProgram | undefined;
   /** The key the current ray-march program was built for. */
-  private readonly raymarchKey: RaymarchShaderKey = { interpolation: "hybrid", silhouette: false, logDepth: false };
+  private readonly raymarchKey: RaymarchShaderKey = {
+    interpolation: "hybrid",
+    silhouette: false,
+    logDepth: false,
+    fusion: "off",
+  };
   private edgesProgram: ShaderProgram | undefined;
   private edgesLogDepth = false;
+  private edgesFused = false;
+  /** This volume's part in a fused frame: its commands in order, and whether it composites the particles. */
+  private readonly fused: FusedVolume & { commands: ReturnType<typeof createCommand>[] };
   private target: ReturnType<typeof createTarget> | undefined;
   private readonly raymarchCommand: ReturnType<typeof createCommand>;
   private readonly edgesCommand: ReturnType<typeof createCommand>;
@@ -61,6 +72,8 @@ export class VolumeRenderer {
   ) {
     this.raymarchCommand = createCommand(owner, uniforms.raymarchMap, boundingVolume);
     this.edgesCommand = createCommand(owner, uniforms.edgesMap, boundingVolume);
+    this.fused = { commands: [], particleWeight: 1 };
+    uniforms.fused = this.fused;
   }
 
   /** Uploads a new transfer-function table (RGBA8). Creates the texture on first use. */
@@ -70,8 +83,17 @@ export class VolumeRenderer {
     this.uniforms.table = this.table;
   }
 
-  /** Pushes this frame's commands; rebuilds a program only when its key changed. */
-  queue(frameState: FrameState, key: RaymarchShaderKey, edges: boolean): void {
+  /**
+   * Pushes this frame's commands, or hands them to `fusion` (then `key.fusion` is not "off"); rebuilds a program
+   * only when its key changed.
+   */
+  queue(
+    frameState: FrameState,
+    key: RaymarchShaderKey,
+    edges: boolean,
+    fusion: ParticleVolumeFusion | undefined,
+    bounds: BoundingSphere,
+  ): void {
     const context = frameState.context;
     this.blendState ??= RenderState.fromCache({
       depthTest: { enabled: false },
@@ -87,18 +109,33 @@ export class VolumeRenderer {
     }
     this.raymarchCommand.shaderProgram = this.raymarchProgram;
     this.raymarchCommand.vertexArray = context.getViewportQuadVertexArray();
+    const commands = this.fused.commands;
+    commands.length = 0;
     if (!edges) {
       this.freeEdges();
       this.raymarchCommand.framebuffer = undefined;
       this.raymarchCommand.renderState = this.blendState;
-      frameState.commandList.push(this.raymarchCommand);
+      commands.push(this.raymarchCommand);
+    } else {
+      this.prepareEdges(context, key.logDepth, fusion !== undefined);
+      commands.push(this.raymarchCommand, this.edgesCommand);
+    }
+    if (fusion !== undefined) {
+      fusion.submitVolume(frameState, this.fused, bounds);
+      this.uniforms.fusion = fusion;
       return;
     }
+    // Same pass and bounding volume: Cesium's stable back-to-front sort keeps this order.
+    for (const command of commands) frameState.commandList.push(command);
+  }
+
+  private prepareEdges(context: Context, logDepth: boolean, fused: boolean): void {
     const target = this.ensureTarget(context);
-    if (this.edgesProgram === undefined || this.edgesLogDepth !== key.logDepth) {
+    if (this.edgesProgram === undefined || this.edgesLogDepth !== logDepth || this.edgesFused !== fused) {
       this.edgesProgram?.destroy();
-      this.edgesProgram = createEdgesProgram(context, key.logDepth);
-      this.edgesLogDepth = key.logDepth;
+      this.edgesProgram = createEdgesProgram(context, logDepth, fused);
+      this.edgesLogDepth = logDepth;
+      this.edgesFused = fused;
     }
     this.raymarchCommand.framebuffer = target;
     this.raymarchCommand.renderState = this.overwriteState;
@@ -106,8 +143,6 @@ export class VolumeRenderer {
     this.edgesCommand.shaderProgram = this.edgesProgram;
     this.edgesCommand.vertexArray = this.raymarchCommand.vertexArray;
     this.edgesCommand.renderState = this.blendState;
-    // Same pass and bounding volume: Cesium's stable back-to-front sort keeps this order.
-    frameState.commandList.push(this.raymarchCommand, this.edgesCommand);
   }
 
   /** Counts what is alive (the transfer-function texture, the target's texture and framebuffer, programs). */

@@ -3,6 +3,8 @@
  * mirrored in docs/volume.md) and the enum codes that the shaders receive as
  * `#define`s, so no constant is typed twice.
  */
+import { DEFAULT_HEIGHT_EXAGGERATION } from "../fusion/drawnHeight";
+import type { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 
 /** How the ray caster reads a value between texel centres. */
 export type InterpolationMode = "nearest" | "trilinear" | "trilinear-manual" | "hybrid";
@@ -84,6 +86,12 @@ export interface TyphoonVolumeOptions {
   readonly silhouette?: Partial<SilhouetteOptions>;
   /** Accumulated opacity at which {@link TyphoonVolumePrimitive.pick} reports a hit. */
   readonly pickOpacity?: number;
+  /** Fuse with the particles through the shared depth framebuffer (paper §3.3); false draws the plain overlay. */
+  readonly fusion?: boolean;
+  /** λ of Eq. 12, 0–1: how much of the particle colour behind the volume's opacity still shows. */
+  readonly fusionLambda?: number;
+  /** The shared depth framebuffer to fuse through; default: the one of the scene's context. */
+  readonly fusionGroup?: ParticleVolumeFusion;
 }
 
 /** The defaults of {@link TyphoonVolumeOptions}, with meaning and units. docs/volume.md mirrors this object. */
@@ -105,7 +113,7 @@ export const VOLUME_DEFAULTS = {
   /** Offset each pixel's first sample by a per-pixel hash of up to one step, trading banding for noise. */
   jitter: false,
   /** Data heights are multiplied by this before drawing (the paper exaggerates); then by scene.verticalExaggeration. */
-  heightExaggeration: 30,
+  heightExaggeration: DEFAULT_HEIGHT_EXAGGERATION,
   /** Colour ramp, red high through blue low as in the paper, positions in [0, 1] of `valueRange`. */
   colorStops: [
     { position: 0, color: [0.0, 0.0, 1.0] },
@@ -126,6 +134,10 @@ export const VOLUME_DEFAULTS = {
   silhouette: { enabled: false, strength: 0.6, exponent: 2 } as SilhouetteOptions,
   /** Accumulated opacity where pick() reports the point. */
   pickOpacity: 0.1,
+  /** Fused: particles in front are seen whole, inside the eye through the volume before them, behind it dimmed. */
+  fusion: true,
+  /** 0: a particle behind the volume is dimmed by the volume's full opacity (physically right); 1: not at all. */
+  fusionLambda: 0,
 } as const;
 
 /** Entries of the height → level lookup table the shader interpolates (a multiple of 4: it is sent as vec4s). */

@@ -7,8 +7,11 @@
 import type { VolumeBounds } from "../field/fieldTypes";
 import { HEIGHT_TABLE_SIZE, type ClipBounds } from "./volumeDefaults";
 import { longitudeOffset, type ShellBox } from "./shellGeometry";
+import { drawnHeightMap } from "../fusion/drawnHeight";
 
 const DEGREES = Math.PI / 180;
+
+const scratchHeightMap = { x: 1, y: 0 };
 
 /** The mapping of one level texture into the scene. All angles radians, heights metres. */
 export interface VolumeLayout {
@@ -89,8 +92,9 @@ export function updateLayout(
   layout.longitudeSpan = (bounds.east - bounds.west) * DEGREES;
   layout.latitudeSpan = (bounds.north - bounds.south) * DEGREES;
   // Cesium: drawn = (h − relative) · ve + relative; here h is already multiplied by our exaggeration.
-  layout.heightScale = heightExaggeration * verticalExaggeration;
-  layout.heightOffsetM = relativeHeightM * (1 - verticalExaggeration);
+  const map = drawnHeightMap(heightExaggeration, verticalExaggeration, relativeHeightM, scratchHeightMap);
+  layout.heightScale = map.x;
+  layout.heightOffsetM = map.y;
   const clipWest = clip.west === undefined ? bounds.west : nearLongitude(clip.west, bounds.west);
   let clipEast = clip.east === undefined ? bounds.east : nearLongitude(clip.east, clipWest);
   if (clipEast <= clipWest) clipEast += 360;

@@ -7,7 +7,8 @@
 import shellSource from "../../glsl/common/shell.glsl";
 import edgesFragment from "../../glsl/volume/edges.frag.glsl";
 import raymarchFragment from "../../glsl/volume/raymarch.frag.glsl";
-import raymarchVertex from "../../glsl/volume/raymarch.vert.glsl";
+import fullscreenVertex from "../../glsl/common/fullscreen.vert.glsl";
+import fusionSource from "../../glsl/fusion/fusion.glsl";
 import samplingSource from "../../glsl/volume/sampling.glsl";
 import { ShaderProgram, ShaderSource, type Context } from "../cesium/private";
 import { WGS84_RADII_M } from "./shellGeometry";
@@ -24,11 +25,22 @@ export interface RaymarchShaderKey {
   interpolation: InterpolationMode;
   silhouette: boolean;
   logDepth: boolean;
+  /**
+   * "off": unfused. "depth": stop at the shared framebuffer's depth, march only this frustum's slab, write the
+   * volume alone (the edge pass then blends it over the particles). "composite": as "depth", and blend over the
+   * particles here.
+   */
+  fusion: "off" | "depth" | "composite";
 }
 
 /** True when two keys ask for the same shader text (compared field by field: no string per frame). */
 export function sameKey(a: RaymarchShaderKey, b: RaymarchShaderKey): boolean {
-  return a.interpolation === b.interpolation && a.silhouette === b.silhouette && a.logDepth === b.logDepth;
+  return (
+    a.interpolation === b.interpolation &&
+    a.silhouette === b.silhouette &&
+    a.logDepth === b.logDepth &&
+    a.fusion === b.fusion
+  );
 }
 
 /** The upper-case define name of a mode: "trilinear-manual" → "TRILINEAR_MANUAL". */
@@ -52,6 +64,8 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
     `ELLIPSOID_EP2 ${((a * a) / (b * b) - 1).toPrecision(17)}`,
   );
   if (key.silhouette) defines.push("SILHOUETTE");
+  if (key.fusion !== "off") defines.push("FUSION");
+  if (key.fusion === "composite") defines.push("FUSION_COMPOSITE");
   // Read log depth from the globe depth texture without Cesium deriving a log-depth-writing shader (as voxels do).
   if (key.logDepth) defines.push("LOG_DEPTH_READ_ONLY");
   return defines;
@@ -59,7 +73,10 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
 
 /** The ray-march fragment shader's text with its chunks in place. */
 export function raymarchFragmentText(): string {
-  return raymarchFragment.replace("#include_shell", shellSource).replace("#include_sampling", samplingSource);
+  return raymarchFragment
+    .replace("#include_shell", shellSource)
+    .replace("#include_sampling", samplingSource)
+    .replace("#include_fusion", fusionSource);
 }
 
 const ATTRIBUTE_LOCATIONS = { position: 0 };
@@ -71,20 +88,22 @@ const ATTRIBUTE_LOCATIONS = { position: 0 };
 export function createRaymarchProgram(context: Context, key: RaymarchShaderKey) {
   return ShaderProgram.fromCache({
     context,
-    vertexShaderSource: new ShaderSource({ sources: [raymarchVertex] }),
+    vertexShaderSource: new ShaderSource({ sources: [fullscreenVertex] }),
     fragmentShaderSource: new ShaderSource({ sources: [raymarchFragmentText()], defines: raymarchDefines(key) }),
     attributeLocations: ATTRIBUTE_LOCATIONS,
   });
 }
 
-/** The edge-enhancement program. */
-export function createEdgesProgram(context: Context, logDepth: boolean) {
+/** The edge-enhancement program; `fused`: it blends the volume over the particles (Eq. 12). */
+export function createEdgesProgram(context: Context, logDepth: boolean, fused: boolean) {
+  const defines = logDepth ? ["LOG_DEPTH_READ_ONLY"] : [];
+  if (fused) defines.push("FUSION");
   return ShaderProgram.fromCache({
     context,
-    vertexShaderSource: new ShaderSource({ sources: [raymarchVertex] }),
+    vertexShaderSource: new ShaderSource({ sources: [fullscreenVertex] }),
     fragmentShaderSource: new ShaderSource({
-      sources: [edgesFragment],
-      defines: logDepth ? ["LOG_DEPTH_READ_ONLY"] : [],
+      sources: [edgesFragment.replace("#include_fusion", fused ? fusionSource : "")],
+      defines,
     }),
     attributeLocations: ATTRIBUTE_LOCATIONS,
   });

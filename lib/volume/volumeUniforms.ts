@@ -5,6 +5,7 @@
  */
 import { Cartesian2, Cartesian3, Cartesian4 } from "cesium";
 import type { Texture, Texture3D } from "../cesium/private";
+import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import { HEIGHT_TABLE_SIZE } from "./volumeDefaults";
 import type { VolumeLayout } from "./volumeLayout";
 
@@ -42,6 +43,22 @@ export class VolumeUniforms {
   readonly silhouette = new Cartesian2();
   readonly edge = new Cartesian2();
   readonly edgeColor = new Cartesian3();
+  /** The fusion group the volume drew through this frame, and its part in it. */
+  fusion: ParticleVolumeFusion | undefined;
+  fused: FusedVolume | undefined;
+  /** λ of Eq. 12. */
+  fusionLambda = 0;
+  private readonly fusionParameters = new Cartesian2();
+
+  /** (λ, particle weight), read at draw time: the fusion group sets the weight just before the volume draws. */
+  private readonly fusionUniform = (): Cartesian2 =>
+    Cartesian2.fromElements(this.fusionLambda, this.fused?.particleWeight ?? 0, this.fusionParameters);
+
+  private readonly fusionMap: Record<string, () => unknown> = {
+    u_particleColor: () => this.fusion?.particleColorTexture,
+    u_fusionDepth: () => this.fusion?.depthTexture,
+    u_fusion: this.fusionUniform,
+  };
 
   readonly raymarchMap: Record<string, () => unknown> = {
     u_volume0: () => this.volume0,
@@ -58,12 +75,14 @@ export class VolumeUniforms {
     u_march: () => this.march,
     u_maximumSamples: () => this.maximumSamples,
     u_silhouette: () => this.silhouette,
+    ...this.fusionMap,
   };
 
   readonly edgesMap: Record<string, () => unknown> = {
     u_image: () => this.image,
     u_edge: () => this.edge,
     u_edgeColor: () => this.edgeColor,
+    ...this.fusionMap,
   };
 
   /** Copies the layout (geometry and height table) into the uniforms. */

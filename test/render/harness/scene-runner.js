@@ -85,5 +85,12 @@ async function runScene(spec) {
   };
 }
 
-window.runScene = runScene;
+// Cesium's minified errors reach puppeteer as a bare class name; rethrow with the message and stack.
+window.runScene = async (spec) => {
+  try {
+    return await runScene(spec);
+  } catch (error) {
+    throw new Error(`${error?.name}: ${error?.message}\n${error?.stack ?? ""}`);
+  }
+};
 window.sceneRunnerReady = true;

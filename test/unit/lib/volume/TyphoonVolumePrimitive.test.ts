@@ -134,7 +134,7 @@ describe("TyphoonVolumePrimitive.update", () => {
 
 describe("shader key", () => {
   test("the mode, silhouettes and log depth change the defines; the enum codes come from TypeScript", () => {
-    const base = { interpolation: "hybrid" as const, silhouette: false, logDepth: false };
+    const base = { interpolation: "hybrid" as const, silhouette: false, logDepth: false, fusion: "off" as const };
     const defines = raymarchDefines(base);
     expect(defines).toContain("INTERPOLATION INTERPOLATION_HYBRID");
     expect(defines).toContain("INTERPOLATION_TRILINEAR_MANUAL 2");
@@ -147,6 +147,13 @@ describe("shader key", () => {
       for (const b of modes)
         expect(sameKey({ ...base, interpolation: a }, { ...base, interpolation: b })).toBe(a === b);
     expect(sameKey(base, { ...base, logDepth: true })).toBe(false);
+    expect(sameKey(base, { ...base, fusion: "composite" })).toBe(false);
+    expect(raymarchDefines(base)).not.toContain("FUSION");
+    expect(raymarchDefines({ ...base, fusion: "depth" })).toContain("FUSION");
+    expect(raymarchDefines({ ...base, fusion: "depth" })).not.toContain("FUSION_COMPOSITE");
+    expect(raymarchDefines({ ...base, fusion: "composite" })).toEqual(
+      expect.arrayContaining(["FUSION", "FUSION_COMPOSITE"]),
+    );
     expect(new Set(modes.map((interpolation) => raymarchDefines({ ...base, interpolation }).join("\n"))).size).toBe(4);
   });
 });

@@ -1,0 +1,192 @@
+/**
+ * The object both primitives fuse through (paper section 3.3): it owns the
+ * shared depth framebuffer and, once per frame, one step in the pass after the
+ * opaque primitives that runs, in every frustum the layers reach:
+ *
+ *   1. the scene's depth (globe, 3D Tiles, models, entities) is copied into the
+ *      shared framebuffer and its colour cleared;
+ *   2. every particle layer draws colour and depth into it, depth-tested
+ *      against that copy, so opaque things hide particles behind them;
+ *   3. each fused volume marches its rays up to the nearest particle or
+ *      surface and blends itself over the particle colour (Eq. 12), or, with
+ *      no fused volume this frame, the particle colour is blended over the
+ *      scene as it is.
+ *
+ * Primitives in one scene share one by default ({@link ParticleVolumeFusion.forContext});
+ * apps with several groups pass their own. GPU resources are freed when the last
+ * primitive using it is destroyed and remade if another one starts.
+ */
+import { BlendingState, BoundingSphere, Color } from "cesium";
+import {
+  ClearCommand,
+  DrawCommand,
+  Pass,
+  RenderState,
+  ShaderProgram,
+  ShaderSource,
+  copySceneDepth,
+  createFusionStep,
+  executeDraw,
+  releaseRenderState,
+  type Context,
+  type DrawCommand as DrawCommandType,
+  type FrameState,
+  type PassState,
+  type RenderState as RenderStateType,
+  type ShaderProgram as ShaderProgramType,
+  type Texture,
+} from "../cesium/private";
+import fullscreenVertex from "../../glsl/common/fullscreen.vert.glsl";
+import presentFragment from "../../glsl/fusion/present.frag.glsl";
+import { FusionFramebuffer } from "./FusionFramebuffer";
+
+/** A volume's part in a fused frame. */
+export interface FusedVolume {
+  /** Its draws, in order; the last one blends into the scene, earlier ones may draw into their own targets. */
+  readonly commands: readonly DrawCommandType[];
+  /** Set before the commands run: 1 for the first volume of the frame (it composites the particles), else 0. */
+  particleWeight: number;
+}
+
+/** What is alive, for leak tests. */
+export interface FusionResourceCounts {
+  textures: number;
+  framebuffers: number;
+  programs: number;
+}
+
+const defaults = new WeakMap<object, ParticleVolumeFusion>();
+
+/** The shared depth framebuffer and the per-frame fusion step (see the file comment). */
+export class ParticleVolumeFusion {
+  /** The group primitives in one Cesium context join when none is given. */
+  static forContext(context: Context): ParticleVolumeFusion {
+    let fusion = defaults.get(context);
+    if (fusion === undefined) {
+      fusion = new ParticleVolumeFusion();
+      defaults.set(context, fusion);
+    }
+    return fusion;
+  }
+
+  private readonly target = new FusionFramebuffer();
+  private readonly boundingSphere = new BoundingSphere();
+  private readonly step = createFusionStep(this, this.boundingSphere, (context, passState) =>
+    this.run(context, passState),
+  );
+  private readonly particleDraws: DrawCommandType[] = [];
+  private readonly volumes: FusedVolume[] = [];
+  private frameNumber = -1;
+  private users = 0;
+  private clearCommand: InstanceType<typeof ClearCommand> | undefined;
+  private presentCommand: DrawCommandType | undefined;
+  private presentProgram: ShaderProgramType | undefined;
+  private presentState: RenderStateType | undefined;
+
+  /** The particles' premultiplied colour of the frustum being drawn (undefined before the first fused frame). */
+  get particleColorTexture(): Texture | undefined {
+    return this.target.colorTexture;
+  }
+
+  /** The nearest depth of scene and particles, in the frustum's own depth encoding (log depth when it is on). */
+  get depthTexture(): Texture | undefined {
+    return this.target.depthTexture;
+  }
+
+  /** A primitive starts using this group (balanced by {@link release}). */
+  retain(): void {
+    this.users++;
+  }
+
+  /** A primitive stops using this group; the last one frees the GPU resources. */
+  release(): void {
+    this.users = Math.max(0, this.users - 1);
+    if (this.users === 0) this.freeGpu();
+  }
+
+  /** Queues a particle layer's draw for this frame; it draws into the shared framebuffer. */
+  submitParticles(frameState: FrameState, draw: DrawCommandType, bounds: BoundingSphere): void {
+    this.begin(frameState, bounds);
+    this.particleDraws.push(draw);
+  }
+
+  /** Queues a volume's draws for this frame. */
+  submitVolume(frameState: FrameState, volume: FusedVolume, bounds: BoundingSphere): void {
+    this.begin(frameState, bounds);
+    this.volumes.push(volume);
+  }
+
+  /** The resources alive now. */
+  counts(): FusionResourceCounts {
+    const { textures, framebuffers } = this.target.resourceCount;
+    return { textures, framebuffers, programs: this.presentProgram === undefined ? 0 : 1 };
+  }
+
+  private begin(frameState: FrameState, bounds: BoundingSphere): void {
+    const list = frameState.commandList;
+    if (frameState.frameNumber !== this.frameNumber || list.lastIndexOf(this.step as never) < 0) {
+      this.frameNumber = frameState.frameNumber;
+      this.particleDraws.length = 0;
+      this.volumes.length = 0;
+      BoundingSphere.clone(bounds, this.boundingSphere);
+      list.push(this.step as never);
+      this.preparePresent(frameState.context);
+      return;
+    }
+    BoundingSphere.union(this.boundingSphere, bounds, this.boundingSphere);
+  }
+
+  private run(context: Context, passState: PassState): void {
+    const framebuffer = this.target.ensure(context);
+    this.clearCommand ??= new ClearCommand({ color: new Color(0, 0, 0, 0) });
+    this.clearCommand.framebuffer = framebuffer;
+    this.clearCommand.execute(context, passState);
+    copySceneDepth(context, passState, framebuffer);
+    for (const draw of this.particleDraws) {
+      draw.framebuffer = framebuffer;
+      executeDraw(draw, context, passState);
+    }
+    if (this.volumes.length === 0) {
+      if (this.particleDraws.length > 0) executeDraw(this.presentCommand!, context, passState);
+      return;
+    }
+    this.volumes.forEach((volume, index) => {
+      volume.particleWeight = index === 0 ? 1 : 0;
+      for (const command of volume.commands) executeDraw(command, context, passState);
+    });
+  }
+
+  private preparePresent(context: Context): void {
+    this.presentState ??= RenderState.fromCache({
+      depthTest: { enabled: false },
+      depthMask: false,
+      blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,
+    });
+    this.presentProgram ??= ShaderProgram.fromCache({
+      context,
+      vertexShaderSource: new ShaderSource({ sources: [fullscreenVertex] }),
+      fragmentShaderSource: new ShaderSource({ sources: [presentFragment] }),
+      attributeLocations: { position: 0 },
+    });
+    this.presentCommand ??= new DrawCommand({
+      owner: this,
+      pass: Pass.OPAQUE,
+      uniformMap: { u_particleColor: () => this.target.colorTexture },
+    });
+    this.presentCommand.shaderProgram = this.presentProgram;
+    this.presentCommand.renderState = this.presentState;
+    this.presentCommand.vertexArray = context.getViewportQuadVertexArray();
+  }
+
+  private freeGpu(): void {
+    this.target.destroy();
+    this.presentProgram = this.presentProgram?.destroy();
+    if (this.presentState !== undefined) releaseRenderState(this.presentState);
+    this.presentState = undefined;
+    this.presentCommand = undefined;
+    this.clearCommand = undefined;
+    this.particleDraws.length = 0;
+    this.volumes.length = 0;
+    this.frameNumber = -1;
+  }
+}
