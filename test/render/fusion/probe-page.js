@@ -1,0 +1,209 @@
+// Browser side of the fusion probes: a uniform red slab of volume (3–10 km of data height, ×30 drawn) over a
+// grey globe, white particles placed on the camera rays of chosen pixels in front of, inside and behind it and
+// beside it, and a yellow polyline entity at a height inside the slab. Renders the scene in the variants the
+// expectations need and returns the colour at each probe pixel. Every expected colour is computed from other
+// renders of the same page: the slab's opacity in front of a point is read from a render of the volume alone,
+// clipped at that point's height, over the bare globe.
+/* global Cesium, CesiumTyphoon */
+import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
+
+const EXAGGERATION = 30;
+const CENTER = [125, 20];
+const SLAB_BOTTOM_M = 3000;
+/** Data heights of the placed particles, m. */
+const HEIGHT = { front: 12000, inside: 6500, behind: 1000 };
+const POLYLINE_HEIGHT_M = 6500;
+const WHITE_RAMP = [
+  { speedMps: 0, color: "#ffffff" },
+  { speedMps: 100, color: "#ffffff" },
+];
+
+function nextFrame() {
+  return new Promise((resolve) => setTimeout(resolve, 10));
+}
+
+/** The point at `drawnHeightM` above the ellipsoid on the camera ray through window pixel (x, y). */
+function pointOnRay(scene, x, y, drawnHeightM) {
+  const ray = scene.camera.getPickRay(new Cesium.Cartesian2(x, y));
+  const heightAt = (t) => Cesium.Cartographic.fromCartesian(Cesium.Ray.getPoint(ray, t)).height;
+  let near = 0;
+  let far = 2 * Cesium.Cartesian3.magnitude(scene.camera.positionWC);
+  for (let i = 0; i < 80; i++) {
+    const mid = (near + far) / 2;
+    if (heightAt(mid) > drawnHeightM) near = mid;
+    else far = mid;
+  }
+  const c = Cesium.Cartographic.fromCartesian(Cesium.Ray.getPoint(ray, near));
+  return [Cesium.Math.toDegrees(c.longitude), Cesium.Math.toDegrees(c.latitude)];
+}
+
+function windowOf(scene, lon, lat, dataHeightM) {
+  const world = Cesium.Cartesian3.fromDegrees(lon, lat, dataHeightM * EXAGGERATION);
+  const p = Cesium.SceneTransforms.worldToWindowCoordinates(scene, world);
+  return [Math.round(p.x), Math.round(p.y)];
+}
+
+/**
+ * @param {{ manifestUrl: string, width: number, height: number, cameraHeightM: number,
+ *   logarithmicDepthBuffer: boolean, farToNearRatio?: number, msaaSamples?: number }} spec
+ */
+export async function runProbes(spec) {
+  const container = document.getElementById("viewer");
+  container.style.width = `${spec.width}px`;
+  container.style.height = `${spec.height}px`;
+  const viewer = createOfflineViewer(container, {
+    useDefaultRenderLoop: false,
+    animation: false,
+    timeline: false,
+    msaaSamples: spec.msaaSamples ?? 1,
+    contextOptions: { webgl: { preserveDrawingBuffer: true } },
+  });
+  const scene = viewer.scene;
+  const errors = [];
+  scene.renderError.addEventListener((_s, error) => errors.push(String(error?.stack ?? error)));
+  viewer.imageryLayers.removeAll();
+  scene.globe.baseColor = new Cesium.Color(0.5, 0.5, 0.5, 1);
+  scene.globe.showGroundAtmosphere = false;
+  scene.skyAtmosphere.show = false;
+  scene.fog.enabled = false;
+  scene.logarithmicDepthBuffer = spec.logarithmicDepthBuffer;
+  if (spec.farToNearRatio !== undefined) {
+    scene.farToNearRatio = spec.farToNearRatio;
+    scene.logarithmicDepthFarToNearRatio = spec.farToNearRatio;
+  }
+  viewer.clock.shouldAnimate = false;
+  viewer.clock.currentTime = Cesium.JulianDate.fromIso8601("2017-08-22T03:00:00Z");
+  setView(viewer, { longitude: CENTER[0], latitude: CENTER[1], height: spec.cameraHeightM });
+
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifestUrl);
+  const volume = new CesiumTyphoon.TyphoonVolumePrimitive({
+    field,
+    interpolation: "trilinear",
+    valueRange: [0, 20],
+    colorStops: [
+      { position: 0, color: [1, 0, 0] },
+      { position: 1, color: [1, 0, 0] },
+    ],
+    opacityStops: [
+      { position: 0, opacity: 0.35 },
+      { position: 1, opacity: 0.35 },
+    ],
+    clip: { minimumHeightM: SLAB_BOTTOM_M },
+  });
+  const particles = new CesiumTyphoon.WindParticlePrimitive({
+    field,
+    count: 16,
+    speedFactor: 0,
+    lifetimeRangeS: [1e9, 1e9],
+    dropRatePerHour: 0,
+    trailLength: 2,
+    widthPx: 5,
+    headLengthPx: 10,
+    opacity: 1,
+    colorRamp: WHITE_RAMP,
+  });
+  scene.primitives.add(volume);
+  scene.primitives.add(particles);
+  for (let frame = 0; frame < 300 && (particles.stepCount === 0 || !scene.globe.tilesLoaded); frame++) {
+    viewer.resize();
+    viewer.render();
+    await nextFrame();
+  }
+  if (particles.stepCount === 0) return { error: "the particles never started" };
+
+  // Probe pixels around the slab's centre, and places beside it and on the polyline.
+  const [cx, cy] = windowOf(scene, CENTER[0], CENTER[1], 6500);
+  const polylineLat = 16.5;
+  const probes = {
+    front: [cx - 25, cy - 20],
+    inside: [cx, cy],
+    behind: [cx + 25, cy + 20],
+    onlyVolume: [cx - 25, cy + 20],
+    onlyParticle: windowOf(scene, 134, 20, 5000),
+    neither: windowOf(scene, 137, 24, 0),
+    polylineOutside: windowOf(scene, 116.5, polylineLat, POLYLINE_HEIGHT_M),
+    polylineInside: windowOf(scene, 126, polylineLat, POLYLINE_HEIGHT_M),
+    behindPolyline: windowOf(scene, 117.5, polylineLat, POLYLINE_HEIGHT_M),
+    overPolyline: windowOf(scene, 118.5, polylineLat, POLYLINE_HEIGHT_M),
+  };
+  // Particles are placed so that the middle of their head lands on the probe pixel (heads point east and
+  // reach headLengthPx back from the particle).
+  const placed = [
+    ["front", HEIGHT.front],
+    ["inside", HEIGHT.inside],
+    ["behind", HEIGHT.behind],
+    ["onlyParticle", 5000],
+    ["behindPolyline", HEIGHT.behind],
+    ["overPolyline", HEIGHT.front],
+  ];
+  const positions = [];
+  for (const [name, h] of placed) {
+    const [x, y] = probes[name];
+    positions.push(...pointOnRay(scene, x + 5, y, h * EXAGGERATION), h);
+  }
+  particles.placeParticles(positions);
+  const polyline = viewer.entities.add({
+    polyline: {
+      positions: Cesium.Cartesian3.fromDegreesArrayHeights([
+        114, polylineLat, POLYLINE_HEIGHT_M * EXAGGERATION,
+        128, polylineLat, POLYLINE_HEIGHT_M * EXAGGERATION,
+      ]),
+      width: 8,
+      material: Cesium.Color.YELLOW,
+      // Along the ellipsoid at constant height (a straight chord would sag ~25 km below it over the slab).
+      arcType: Cesium.ArcType.GEODESIC,
+      granularity: Cesium.Math.toRadians(0.1),
+    },
+  });
+  // Entity geometry is built in web workers over a few frames.
+  for (let frame = 0; frame < 300; frame++) {
+    viewer.render();
+    if (viewer.dataSourceDisplay.update(viewer.clock.currentTime)) break;
+    await nextFrame();
+  }
+
+  const read = document.createElement("canvas");
+  read.width = scene.canvas.width;
+  read.height = scene.canvas.height;
+  const read2d = read.getContext("2d", { willReadFrequently: true });
+  async function render(setup) {
+    setup();
+    for (let i = 0; i < 3; i++) {
+      viewer.resize();
+      viewer.render();
+      await nextFrame();
+    }
+    read2d.clearRect(0, 0, read.width, read.height);
+    read2d.drawImage(scene.canvas, 0, 0);
+    const out = {};
+    for (const [name, [x, y]] of Object.entries(probes)) {
+      out[name] = Array.from(read2d.getImageData(x, y, 1, 1).data.slice(0, 3));
+    }
+    return out;
+  }
+  const showParticles = (on) => particles.setOptions({ opacity: on ? 1 : 0 });
+  const variants = {};
+  variants.fused = await render(() => {});
+  variants.lambda1 = await render(() => (volume.fusionLambda = 1));
+  variants.unfused = await render(() => {
+    volume.fusionLambda = 0;
+    volume.fusion = false;
+  });
+  variants.volumeOnly = await render(() => {
+    volume.fusion = true;
+    showParticles(false);
+    polyline.show = false;
+  });
+  variants.background = await render(() => (volume.show = false));
+  variants.frontOfInside = await render(() => {
+    volume.show = true;
+    volume.clip = { minimumHeightM: HEIGHT.inside };
+  });
+  const frustums = scene.numberOfFrustums;
+  const glError = scene.context._gl.getError();
+  scene.primitives.remove(particles);
+  scene.primitives.remove(volume);
+  field.destroy();
+  viewer.destroy();
+  return { probes, variants, frustums, glError, errors };
+}
