@@ -145,8 +145,12 @@ export async function runProbes(spec) {
   const polyline = viewer.entities.add({
     polyline: {
       positions: Cesium.Cartesian3.fromDegreesArrayHeights([
-        114, polylineLat, POLYLINE_HEIGHT_M * EXAGGERATION,
-        128, polylineLat, POLYLINE_HEIGHT_M * EXAGGERATION,
+        114,
+        polylineLat,
+        POLYLINE_HEIGHT_M * EXAGGERATION,
+        128,
+        polylineLat,
+        POLYLINE_HEIGHT_M * EXAGGERATION,
       ]),
       width: 8,
       material: Cesium.Color.YELLOW,

@@ -27,10 +27,12 @@ async function probe(spec) {
   });
   try {
     await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
-    const result = await page.evaluate(
-      async (s) => (await import("/test/render/fusion/probe-page.js")).runProbes(s),
-      { width: 240, height: 180, manifestUrl: SLAB_MANIFEST_URL, ...spec },
-    );
+    const result = await page.evaluate(async (s) => (await import("/test/render/fusion/probe-page.js")).runProbes(s), {
+      width: 240,
+      height: 180,
+      manifestUrl: SLAB_MANIFEST_URL,
+      ...spec,
+    });
     return { ...result, problems };
   } finally {
     await page.close();

@@ -111,10 +111,10 @@ test("the ridge hides the volume behind it (the ray stops at the globe depth)", 
   expectOccluded(result);
 });
 
-// With Cesium's default depthTestAgainstTerrain = false the scene clears the globe's depth before the OPAQUE and
-// TRANSLUCENT passes, and the particles are drawn over the ridge; see the report of this test's author.
-test("with depthTestAgainstTerrain the ridge hides the particles behind it", async () => {
-  const images = await renderFour(
+// With Cesium's default depthTestAgainstTerrain = false the scene clears the globe's depth before the OPAQUE pass;
+// the particles also test against the globe depth texture, which keeps it, so the ridge hides them all the same.
+async function renderParticleRidge(extra) {
+  return renderFour(
     "particles",
     20,
     PARTICLE_RIDGE,
@@ -132,9 +132,21 @@ test("with depthTestAgainstTerrain the ridge hides the particles behind it", asy
         show,
       },
     }),
-    { depthTestAgainstTerrain: true },
+    extra,
   );
-  const result = probe(images);
+}
+
+test("the ridge hides the particles behind it with Cesium's default depthTestAgainstTerrain = false", async () => {
+  const result = probe(await renderParticleRidge({}));
+  console.log(
+    "particles (default)",
+    JSON.stringify({ ...result, changedBehindRidge: result.changedBehindRidge.length }),
+  );
+  expectOccluded(result);
+});
+
+test("and with depthTestAgainstTerrain = true", async () => {
+  const result = probe(await renderParticleRidge({ depthTestAgainstTerrain: true }));
   console.log("particles", JSON.stringify({ ...result, changedBehindRidge: result.changedBehindRidge.length }));
   expectOccluded(result);
 });
