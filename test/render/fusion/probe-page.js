@@ -6,6 +6,7 @@
 // clipped at that point's height, over the bare globe.
 /* global Cesium, CesiumTyphoon */
 import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
+import { countGlObjects } from "/test/render/particles/lifecycle-page.js";
 
 const EXAGGERATION = 30;
 const CENTER = [125, 20];
@@ -43,11 +44,8 @@ function windowOf(scene, lon, lat, dataHeightM) {
   return [Math.round(p.x), Math.round(p.y)];
 }
 
-/**
- * @param {{ manifestUrl: string, width: number, height: number, cameraHeightM: number,
- *   logarithmicDepthBuffer: boolean, farToNearRatio?: number, msaaSamples?: number }} spec
- */
-export async function runProbes(spec) {
+/** A viewer over a plain grey globe (no imagery, atmosphere or fog), so that colours are exact. */
+function makeViewer(spec) {
   const container = document.getElementById("viewer");
   container.style.width = `${spec.width}px`;
   container.style.height = `${spec.height}px`;
@@ -66,18 +64,21 @@ export async function runProbes(spec) {
   scene.globe.showGroundAtmosphere = false;
   scene.skyAtmosphere.show = false;
   scene.fog.enabled = false;
-  scene.logarithmicDepthBuffer = spec.logarithmicDepthBuffer;
+  scene.logarithmicDepthBuffer = spec.logarithmicDepthBuffer ?? true;
   if (spec.farToNearRatio !== undefined) {
     scene.farToNearRatio = spec.farToNearRatio;
     scene.logarithmicDepthFarToNearRatio = spec.farToNearRatio;
   }
   viewer.clock.shouldAnimate = false;
   viewer.clock.currentTime = Cesium.JulianDate.fromIso8601("2017-08-22T03:00:00Z");
-  setView(viewer, { longitude: CENTER[0], latitude: CENTER[1], height: spec.cameraHeightM });
+  setView(viewer, { longitude: CENTER[0], latitude: CENTER[1], height: spec.cameraHeightM ?? 2.5e6 });
+  return { viewer, errors };
+}
 
-  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifestUrl);
-  const volume = new CesiumTyphoon.TyphoonVolumePrimitive({
+function makeVolume(field, fusionGroup) {
+  return new CesiumTyphoon.TyphoonVolumePrimitive({
     field,
+    fusionGroup,
     interpolation: "trilinear",
     valueRange: [0, 20],
     colorStops: [
@@ -90,8 +91,12 @@ export async function runProbes(spec) {
     ],
     clip: { minimumHeightM: SLAB_BOTTOM_M },
   });
-  const particles = new CesiumTyphoon.WindParticlePrimitive({
+}
+
+function makeParticles(field, fusionGroup) {
+  return new CesiumTyphoon.WindParticlePrimitive({
     field,
+    fusionGroup,
     count: 16,
     speedFactor: 0,
     lifetimeRangeS: [1e9, 1e9],
@@ -102,14 +107,30 @@ export async function runProbes(spec) {
     opacity: 1,
     colorRamp: WHITE_RAMP,
   });
-  scene.primitives.add(volume);
-  scene.primitives.add(particles);
-  for (let frame = 0; frame < 300 && (particles.stepCount === 0 || !scene.globe.tilesLoaded); frame++) {
+}
+
+async function renderUntilStarted(viewer, particles) {
+  for (let frame = 0; frame < 300 && (particles.stepCount === 0 || !viewer.scene.globe.tilesLoaded); frame++) {
     viewer.resize();
     viewer.render();
     await nextFrame();
   }
-  if (particles.stepCount === 0) return { error: "the particles never started" };
+  if (particles.stepCount === 0) throw new Error("the particles never started");
+}
+
+/**
+ * @param {{ manifestUrl: string, width: number, height: number, cameraHeightM: number,
+ *   logarithmicDepthBuffer: boolean, farToNearRatio?: number, msaaSamples?: number }} spec
+ */
+export async function runProbes(spec) {
+  const { viewer, errors } = makeViewer(spec);
+  const scene = viewer.scene;
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifestUrl);
+  const volume = makeVolume(field);
+  const particles = makeParticles(field);
+  scene.primitives.add(volume);
+  scene.primitives.add(particles);
+  await renderUntilStarted(viewer, particles);
 
   // Probe pixels around the slab's centre, and places beside it and on the polyline.
   const [cx, cy] = windowOf(scene, CENTER[0], CENTER[1], 6500);
@@ -210,4 +231,77 @@ export async function runProbes(spec) {
   field.destroy();
   viewer.destroy();
   return { probes, variants, frustums, glError, errors };
+}
+
+function canvasPixels(viewer) {
+  const canvas = viewer.scene.canvas;
+  const read = document.createElement("canvas");
+  read.width = canvas.width;
+  read.height = canvas.height;
+  const read2d = read.getContext("2d", { willReadFrequently: true });
+  read2d.drawImage(canvas, 0, 0);
+  return read2d.getImageData(0, 0, read.width, read.height).data;
+}
+
+/**
+ * The fusion group's life cycle: the image does not depend on which primitive Cesium updates first; an explicit
+ * group holds its framebuffer while either primitive lives and frees it with the last; `cycles` create / render /
+ * destroy cycles of both primitives leave the live WebGL objects level.
+ * @param {{ manifestUrl: string, width: number, height: number, cycles: number }} spec
+ */
+export async function runLifecycle(spec) {
+  const { viewer, errors } = makeViewer(spec);
+  const scene = viewer.scene;
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifestUrl);
+  const images = [];
+  for (const order of ["volume first", "particles first"]) {
+    const volume = makeVolume(field);
+    const particles = makeParticles(field);
+    const first = order === "volume first" ? volume : particles;
+    scene.primitives.add(first);
+    scene.primitives.add(first === volume ? particles : volume);
+    await renderUntilStarted(viewer, particles);
+    const [cx, cy] = windowOf(scene, CENTER[0], CENTER[1], 6500);
+    particles.placeParticles([...pointOnRay(scene, cx, cy, 12000 * EXAGGERATION), 12000]);
+    viewer.render();
+    viewer.render();
+    images.push(Array.from(canvasPixels(viewer)));
+    scene.primitives.remove(volume);
+    scene.primitives.remove(particles);
+  }
+  const differing = images[0].filter((value, i) => value !== images[1][i]).length;
+
+  const group = new CesiumTyphoon.ParticleVolumeFusion();
+  const volume = makeVolume(field, group);
+  const particles = makeParticles(field, group);
+  scene.primitives.add(volume);
+  scene.primitives.add(particles);
+  await renderUntilStarted(viewer, particles);
+  const groupCounts = { bothAlive: group.counts() };
+  scene.primitives.remove(volume);
+  viewer.render();
+  groupCounts.particlesAlive = group.counts();
+  scene.primitives.remove(particles);
+  groupCounts.noneAlive = group.counts();
+
+  const counter = countGlObjects(scene.context._gl);
+  const liveAfter = [];
+  for (let c = 0; c < spec.cycles; c++) {
+    const v = makeVolume(field);
+    const p = makeParticles(field);
+    scene.primitives.add(v);
+    scene.primitives.add(p);
+    await renderUntilStarted(viewer, p);
+    viewer.render();
+    scene.primitives.remove(v);
+    scene.primitives.remove(p);
+    // Cesium frees released shader programs in a later frame.
+    viewer.render();
+    viewer.render();
+    liveAfter.push(counter.live());
+  }
+  const glError = scene.context._gl.getError();
+  field.destroy();
+  viewer.destroy();
+  return { differing, pixels: images[0].length, groupCounts, liveAfter, created: counter.created(), glError, errors };
 }

@@ -4,7 +4,7 @@
 import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
 
 /** Wraps the context's create/delete calls to count live WebGL objects by kind. */
-function countGlObjects(gl) {
+export function countGlObjects(gl) {
   const live = {};
   const kinds = ["Texture", "Framebuffer", "Buffer", "Program", "Shader", "VertexArray", "Renderbuffer"];
   const created = {};

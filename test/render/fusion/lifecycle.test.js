@@ -1,0 +1,59 @@
+// The fusion group's life cycle (issue 6, GPU hygiene): update order does not change the image, an explicit group
+// frees its framebuffer and program with the last primitive that uses it, and create / destroy cycles of both
+// primitives leave the live WebGL objects level.
+import { startServer } from "../../../examples/server.js";
+import { launchBrowser, openPage } from "../harness/browser.js";
+import { SLAB_MANIFEST_URL, writeSlabTiles } from "./fusion-tiles.js";
+
+let server;
+let chromium;
+beforeAll(async () => {
+  await writeSlabTiles();
+  server = await startServer();
+  chromium = await launchBrowser();
+});
+afterAll(async () => {
+  await chromium?.close();
+  await server?.close();
+});
+
+test("order, ownership and leaks of the shared depth framebuffer", async () => {
+  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+    width: 160,
+    height: 120,
+  });
+  let result;
+  try {
+    await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
+    result = await page.evaluate(async (s) => (await import("/test/render/fusion/probe-page.js")).runLifecycle(s), {
+      width: 160,
+      height: 120,
+      manifestUrl: SLAB_MANIFEST_URL,
+      cycles: 20,
+    });
+  } finally {
+    await page.close();
+  }
+  expect(problems).toEqual([]);
+  expect(result.errors).toEqual([]);
+  expect(result.glError).toBe(0);
+  // Volume first or particles first in scene.primitives: the same pixels, to the byte.
+  expect(result.pixels).toBe(160 * 120 * 4);
+  expect(result.differing).toBe(0);
+  // Colour and depth textures, their framebuffer and the present program while either primitive lives.
+  expect(result.groupCounts.bothAlive).toEqual({ textures: 2, framebuffers: 1, programs: 1 });
+  expect(result.groupCounts.particlesAlive).toEqual({ textures: 2, framebuffers: 1, programs: 1 });
+  expect(result.groupCounts.noneAlive).toEqual({ textures: 0, framebuffers: 0, programs: 0 });
+  // The counter sees the cycles' objects (each cycle makes its framebuffer, textures and programs anew)...
+  expect(result.created.Framebuffer).toBeGreaterThanOrEqual(result.liveAfter.length);
+  expect(result.created.Texture).toBeGreaterThanOrEqual(2 * result.liveAfter.length);
+  // ...and none of them outlives its cycle.
+  const settled = result.liveAfter.slice(5);
+  for (const kind of ["Texture", "Framebuffer", "Buffer", "VertexArray", "Renderbuffer"]) {
+    expect([kind, ...new Set(settled.map((live) => live[kind]))]).toEqual([kind, result.liveAfter[5][kind]]);
+  }
+  expect(Math.max(...settled.map((live) => live.Program))).toBeLessThanOrEqual(result.liveAfter[5].Program);
+  console.log(
+    `live WebGL objects after cycle 5 and ${result.liveAfter.length - 1}: ${JSON.stringify([result.liveAfter[5], result.liveAfter.at(-1)])}`,
+  );
+});
