@@ -1,10 +1,13 @@
 // Draw pass, fragment stage: the colour and opacity the vertex stage worked out, premultiplied, into the shared
-// framebuffer of the fusion step with depth test and depth write (blended ONE, ONE_MINUS_SRC_ALPHA). Hidden where
+// framebuffer of the fusion step with depth test and depth write (blended ONE, ONE_MINUS_SRC_ALPHA), and the
+// fragment's depth packed in 24 bits into attachment 1 with alpha 1, which the blend passes through unchanged:
+// the depth test lets only nearer fragments through, so it ends as the nearest particle's depth. Hidden where
 // the globe is in front: its depth texture holds the globe also when depthTestAgainstTerrain is off, and the
-// copied scene depth does not then. Nearly transparent fragments (the oldest ends of trails) are dropped, so that
-// they write no depth that would cut the volume behind them.
+// copied scene depth does not then. Nearly transparent fragments (the oldest ends of trails) are dropped.
 // Needs LOG_DEPTH defined when the scene uses a logarithmic depth buffer (written by czm_writeLogDepth).
 in vec4 v_color;
+
+layout(location = 1) out vec4 out_particleDepth;
 
 const float MINIMUM_ALPHA = 1.0 / 32.0;
 
@@ -27,5 +30,10 @@ void main() {
     discard;
   }
   out_FragColor = vec4(v_color.rgb * v_color.a, v_color.a);
+  // Unpacked by glsl/fusion/fusion.glsl: 24 bits, high byte in r.
+  float depth24 = floor(clamp(fragmentDepth(), 0.0, 1.0) * 16777215.0);
+  float high = floor(depth24 / 65536.0);
+  float middle = floor((depth24 - high * 65536.0) / 256.0);
+  out_particleDepth = vec4(high, middle, depth24 - high * 65536.0 - middle * 256.0, 255.0) / 255.0;
   czm_writeLogDepth();
 }

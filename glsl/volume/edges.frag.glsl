@@ -2,21 +2,25 @@
 // enhances its edges with the paper's Sobel operator (Eq. 4-7) on the image's
 // opacity, i.e. where the volume meets the data-free region. Writes premultiplied RGBA.
 //
-// Fused (FUSION), it then blends the result over the particle colour (Eq. 12): the
-// edges are found on the volume's opacity alone, not on the particles.
+// Fused (FUSION), the image holds volume and particles composited and the edges are
+// found on the volume's own opacity (u_volumeOpacity, the ray march's attachment 1).
 //
 // Expects: uniforms u_image (the ray-march target, premultiplied RGBA8), u_edge
-// (threshold, strength), u_edgeColor (rgb); optional FUSION with glsl/fusion/fusion.glsl
-// in place of the include below.
+// (threshold, strength), u_edgeColor (rgb); optional FUSION.
 
 uniform sampler2D u_image;
 uniform vec2 u_edge;
 uniform vec3 u_edgeColor;
-
-#include_fusion
+#ifdef FUSION
+uniform sampler2D u_volumeOpacity;
+#endif
 
 float opacityAt(ivec2 p, ivec2 size) {
+#ifdef FUSION
+    return texelFetch(u_volumeOpacity, clamp(p, ivec2(0), size - 1), 0).r;
+#else
     return texelFetch(u_image, clamp(p, ivec2(0), size - 1), 0).a;
+#endif
 }
 
 void main() {
@@ -43,9 +47,5 @@ void main() {
         vec3 straight = color.a > 0.0 ? color.rgb / color.a : u_edgeColor;
         color = vec4(mix(straight, u_edgeColor, u_edge.y) * alpha, alpha);
     }
-#ifdef FUSION
-    out_FragColor = fuse(color, particleColor());
-#else
     out_FragColor = color;
-#endif
 }

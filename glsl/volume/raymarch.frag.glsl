@@ -4,14 +4,15 @@
 // alpha'_{i+1} = alpha'_i + (1 - alpha'_i) alpha_i). Stops at the globe (its depth
 // texture, else the ellipsoid). Writes premultiplied RGBA at every pixel (zero off the volume, so the offscreen
 // target of the edge pass needs no clear).
-// Fused (FUSION), each ray also stops at the shared framebuffer's depth (the nearest particle or opaque surface)
-// and covers only this frustum's slab; with FUSION_COMPOSITE it ends blended over the particle colour (Eq. 12),
-// at every pixel, since this pass is then what puts the particles on screen.
+// Fused (FUSION), each ray also stops at the scene's depth (opaque primitives), covers only this frustum's slab,
+// and composites the nearest particle in where it reaches it (Eq. 12), at every pixel, since this pass is then
+// what puts the particles on screen. With FUSION_EDGES it also writes the volume's own opacity to attachment 1,
+// for the edge pass to find edges of the volume and not of the particles.
 //
 // Expects, defined before it (from lib/volume/volumeShaders.ts):
 //   INTERPOLATION_NEAREST/TRILINEAR/TRILINEAR_MANUAL/HYBRID (codes), INTERPOLATION (one of them)
 //   HEIGHT_TABLE_SIZE, TRANSFER_FUNCTION_SIZE, ELLIPSOID_* (see shell.glsl)
-//   optional SILHOUETTE, FUSION, FUSION_COMPOSITE; LOG_DEPTH_READ_ONLY with log depth
+//   optional SILHOUETTE, FUSION, FUSION_EDGES; LOG_DEPTH_READ_ONLY with log depth
 // and glsl/common/shell.glsl, glsl/volume/sampling.glsl and glsl/fusion/fusion.glsl (FUSION) included after
 // the uniforms below.
 
@@ -41,13 +42,23 @@ uniform vec2 u_silhouette;
 #ifdef FUSION
 #include_fusion
 #endif
+#ifdef FUSION_EDGES
+layout(location = 1) out vec4 out_volumeOpacity;
+#endif
 
-// The pass's output: the volume alone, or fused over the particles.
-vec4 finish(vec4 volume) {
-#ifdef FUSION_COMPOSITE
-    return fuse(volume, particleColor());
-#else
-    return volume;
+#ifdef FUSION
+vec4 pendingParticle;
+float particleT;
+#endif
+
+// Writes the pass's output: what the ray gathered, with a particle it has not reached yet composited behind it.
+void finish(vec4 gathered, float volumeOpacity) {
+#ifdef FUSION
+    if (pendingParticle.a > 0.0) gathered = compositeParticle(gathered, pendingParticle);
+#endif
+    out_FragColor = gathered;
+#ifdef FUSION_EDGES
+    out_volumeOpacity = vec4(volumeOpacity);
 #endif
 }
 
@@ -120,32 +131,13 @@ vec4 silhouette(vec4 sampleColor, vec3 positionWC, vec3 directionWC, float epsil
 }
 #endif
 
-void main() {
-    vec4 nearEC = czm_windowToEyeCoordinates(vec4(gl_FragCoord.xy, 0.0, 1.0));
-    nearEC /= nearEC.w;
-    vec3 originEC = czm_orthographicIn3D == 1.0 ? vec3(nearEC.xy, 0.0) : vec3(0.0);
-    vec3 directionEC = czm_orthographicIn3D == 1.0 ? vec3(0.0, 0.0, -1.0) : normalize(nearEC.xyz);
-    vec3 originWC = (czm_inverseView * vec4(originEC, 1.0)).xyz;
-    vec3 directionWC = normalize(czm_inverseViewRotation * directionEC);
+// What the ray has gathered so far (premultiplied, front to back) and the volume's own share of its opacity.
+vec4 gathered = vec4(0.0);
+float volumeOpacity = 0.0;
 
-    vec2 interval;
-    if (!shellInterval(originWC, directionWC, u_box, u_boxHeights, interval)) {
-        out_FragColor = finish(vec4(0.0));
-        return;
-    }
-    float tEnter = interval.x;
-    float tExit = min(interval.y, globeDistance(originWC, directionWC, originEC, directionEC));
-#ifdef FUSION
-    vec2 slab = frustumInterval(originEC, directionEC);
-    tEnter = max(tEnter, slab.x);
-    tExit = min(min(tExit, slab.y), fusionDistance(originEC, directionEC));
-#endif
-    if (!(tExit > tEnter)) {
-        out_FragColor = finish(vec4(0.0));
-        return;
-    }
-
-    // Samples follow the ray's length in voxels of the level shown.
+// Composites the volume over [tEnter, tExit] of the ray behind what is gathered. Samples follow the segment's
+// length in voxels of the level shown.
+void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
     vec3 a = volumeCoordinates(originWC + tEnter * directionWC) * u_volumeSize;
     vec3 b = volumeCoordinates(originWC + tExit * directionWC) * u_volumeSize;
     float voxels = length(b - a);
@@ -160,7 +152,6 @@ void main() {
     float anchorV0 = 0.0;
     float anchorT1 = 0.0;
     float anchorV1 = 0.0;
-    vec4 accumulated = vec4(0.0);
     for (int i = 0; i < count; i++) {
         float t = tEnter + (float(i) + offset) * dt;
         vec3 positionWC = originWC + t * directionWC;
@@ -185,9 +176,58 @@ void main() {
 #ifdef SILHOUETTE
         sampleColor = silhouette(sampleColor, positionWC, directionWC, dt);
 #endif
-        float weight = (1.0 - accumulated.a) * sampleColor.a;
-        accumulated += vec4(sampleColor.rgb * weight, weight);
-        if (accumulated.a >= u_march.y) break;
+        float weight = (1.0 - gathered.a) * sampleColor.a;
+        gathered += vec4(sampleColor.rgb * weight, weight);
+        volumeOpacity += (1.0 - volumeOpacity) * sampleColor.a;
+        if (gathered.a >= u_march.y) break;
     }
-    out_FragColor = finish(accumulated);
+}
+
+void main() {
+    vec4 nearEC = czm_windowToEyeCoordinates(vec4(gl_FragCoord.xy, 0.0, 1.0));
+    nearEC /= nearEC.w;
+    vec3 originEC = czm_orthographicIn3D == 1.0 ? vec3(nearEC.xy, 0.0) : vec3(0.0);
+    vec3 directionEC = czm_orthographicIn3D == 1.0 ? vec3(0.0, 0.0, -1.0) : normalize(nearEC.xyz);
+    vec3 originWC = (czm_inverseView * vec4(originEC, 1.0)).xyz;
+    vec3 directionWC = normalize(czm_inverseViewRotation * directionEC);
+
+#ifdef FUSION
+    pendingParticle = particleColor();
+    particleT = particleDistance(originEC, directionEC);
+#endif
+    vec2 interval;
+    if (!shellInterval(originWC, directionWC, u_box, u_boxHeights, interval)) {
+        finish(vec4(0.0), 0.0);
+        return;
+    }
+    float tEnter = interval.x;
+    float tExit = min(interval.y, globeDistance(originWC, directionWC, originEC, directionEC));
+#ifdef FUSION
+    vec2 slab = frustumInterval(originEC, directionEC);
+    tEnter = max(tEnter, slab.x);
+    tExit = min(min(tExit, slab.y), sceneDistance(originEC, directionEC));
+#endif
+    if (!(tExit > tEnter)) {
+        finish(vec4(0.0), 0.0);
+        return;
+    }
+
+#ifdef FUSION
+    // A particle inside [tEnter, tExit] splits the ray: march up to it, composite it, march on behind it.
+    if (pendingParticle.a > 0.0 && particleT > tEnter && particleT < tExit) {
+        march(originWC, directionWC, tEnter, particleT);
+        gathered = compositeParticle(gathered, pendingParticle);
+        pendingParticle = vec4(0.0);
+        if (gathered.a < u_march.y) march(originWC, directionWC, particleT, tExit);
+        finish(gathered, volumeOpacity);
+        return;
+    }
+    // In front of the volume it goes first; behind it, finish() puts it last.
+    if (pendingParticle.a > 0.0 && particleT <= tEnter) {
+        gathered = compositeParticle(gathered, pendingParticle);
+        pendingParticle = vec4(0.0);
+    }
+#endif
+    if (gathered.a < u_march.y) march(originWC, directionWC, tEnter, tExit);
+    finish(gathered, volumeOpacity);
 }

@@ -1,8 +1,12 @@
 /**
- * The shared depth framebuffer of the paper's section 3.3: an RGBA8 colour
- * attachment holding the particles' premultiplied colour and a DEPTH24_STENCIL8
- * attachment holding the nearest of the scene's depth and the particles' depth.
- * Sized to the drawing buffer; remade when that changes (resize, resolutionScale).
+ * The shared depth framebuffer of the paper's section 3.3, and a copy of the
+ * scene's depth beside it. The particles draw into the first: attachment 0 holds
+ * their premultiplied colour, attachment 1 the nearest particle's depth packed in
+ * 24 bits (alpha 1 where a particle was drawn), and its DEPTH24_STENCIL8
+ * attachment starts as a copy of the scene's depth, so that opaque things hide
+ * the particles behind them. The second holds the scene's depth alone, where the
+ * volume's rays end. Sized to the drawing buffer; remade when that changes
+ * (resize, resolutionScale).
  */
 import {
   Framebuffer,
@@ -29,47 +33,63 @@ const nearest = () =>
 /** The colour and depth textures and the framebuffer over them. */
 export class FusionFramebuffer {
   private framebufferNow: FramebufferType | undefined;
+  private sceneDepthNow: FramebufferType | undefined;
 
-  /** The framebuffer, sized to the drawing buffer (made or remade here). */
-  ensure(context: Context): FramebufferType {
+  /** Makes or remakes both framebuffers at the drawing buffer's size. */
+  ensure(context: Context): void {
     const width = context.drawingBufferWidth;
     const height = context.drawingBufferHeight;
-    const current = this.framebufferNow;
-    if (current !== undefined) {
-      const color = current.getColorTexture(0);
-      if (color.width === width && color.height === height) return current;
-      current.destroy();
-    }
-    const colorTexture = new Texture({
-      context,
-      width,
-      height,
-      pixelFormat: PixelFormat.RGBA,
-      pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
-      sampler: nearest(),
-      flipY: false,
-    });
+    const current = this.framebufferNow?.getColorTexture(0);
+    if (current !== undefined && current.width === width && current.height === height) return;
+    this.destroy();
+    const rgba8 = () =>
+      new Texture({
+        context,
+        width,
+        height,
+        pixelFormat: PixelFormat.RGBA,
+        pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
+        sampler: nearest(),
+        flipY: false,
+      });
     // The format of Cesium's own scene depth, so that blitFramebuffer may copy it.
-    const depthStencilTexture = new Texture({
-      context,
-      width,
-      height,
-      pixelFormat: PixelFormat.DEPTH_STENCIL,
-      pixelDatatype: PixelDatatype.UNSIGNED_INT_24_8,
-      sampler: nearest(),
-      flipY: false,
-    });
+    const depthStencil = () =>
+      new Texture({
+        context,
+        width,
+        height,
+        pixelFormat: PixelFormat.DEPTH_STENCIL,
+        pixelDatatype: PixelDatatype.UNSIGNED_INT_24_8,
+        sampler: nearest(),
+        flipY: false,
+      });
     this.framebufferNow = new Framebuffer({
       context,
-      colorTextures: [colorTexture],
-      depthStencilTexture,
+      colorTextures: [rgba8(), rgba8()],
+      depthStencilTexture: depthStencil(),
       destroyAttachments: true,
     });
+    this.sceneDepthNow = new Framebuffer({ context, depthStencilTexture: depthStencil(), destroyAttachments: true });
+  }
+
+  /** The particles' framebuffer (colour, packed depth, depth test). */
+  get framebuffer(): FramebufferType | undefined {
     return this.framebufferNow;
   }
 
-  get framebuffer(): FramebufferType | undefined {
-    return this.framebufferNow;
+  /** The framebuffer of the scene's depth alone. */
+  get sceneDepthFramebuffer(): FramebufferType | undefined {
+    return this.sceneDepthNow;
+  }
+
+  /** The nearest particle's depth, 24 bits in rgb, alpha 1 where one was drawn. */
+  get particleDepthTexture(): TextureType | undefined {
+    return this.framebufferNow?.getColorTexture(1);
+  }
+
+  /** The scene's depth (globe, 3D Tiles, opaque primitives) in the frustum's encoding. */
+  get sceneDepthTexture(): TextureType | undefined {
+    return this.sceneDepthNow?.depthStencilTexture;
   }
 
   /** The particles' premultiplied colour (undefined before the first fused frame). */
@@ -77,17 +97,13 @@ export class FusionFramebuffer {
     return this.framebufferNow?.getColorTexture(0);
   }
 
-  /** The nearest depth of scene and particles, in the depth encoding of the frustum being drawn. */
-  get depthTexture(): TextureType | undefined {
-    return this.framebufferNow?.depthStencilTexture;
-  }
-
-  /** Two textures and one framebuffer while alive. */
+  /** Four textures and two framebuffers while alive. */
   get resourceCount(): { textures: number; framebuffers: number } {
-    return this.framebufferNow === undefined ? { textures: 0, framebuffers: 0 } : { textures: 2, framebuffers: 1 };
+    return this.framebufferNow === undefined ? { textures: 0, framebuffers: 0 } : { textures: 4, framebuffers: 2 };
   }
 
   destroy(): void {
     this.framebufferNow = this.framebufferNow?.destroy();
+    this.sceneDepthNow = this.sceneDepthNow?.destroy();
   }
 }

@@ -3,14 +3,14 @@
  * shared depth framebuffer and, once per frame, one step in the pass after the
  * opaque primitives that runs, in every frustum the layers reach:
  *
- *   1. the scene's depth (globe, 3D Tiles, models, entities) is copied into the
- *      shared framebuffer and its colour cleared;
- *   2. every particle layer draws colour and depth into it, depth-tested
- *      against that copy, so opaque things hide particles behind them;
- *   3. each fused volume marches its rays up to the nearest particle or
- *      surface and blends itself over the particle colour (Eq. 12), or, with
- *      no fused volume this frame, the particle colour is blended over the
- *      scene as it is.
+ *   1. the scene's depth (globe, 3D Tiles, models, entities) is copied twice:
+ *      into the shared framebuffer, whose colours are cleared, and beside it;
+ *   2. every particle layer draws colour and depth into the shared framebuffer,
+ *      depth-tested against the copy, so opaque things hide particles behind them;
+ *   3. each fused volume marches its rays up to the scene's depth and composites
+ *      the nearest particle in where the ray reaches it (Eq. 12; in front of the
+ *      volume, inside it or behind it), or, with no fused volume this frame, the
+ *      particle colour is blended over the scene as it is.
  *
  * Primitives in one scene share one by default ({@link ParticleVolumeFusion.forContext});
  * apps with several groups pass their own. GPU resources are freed when the last
@@ -88,9 +88,14 @@ export class ParticleVolumeFusion {
     return this.target.colorTexture;
   }
 
-  /** The nearest depth of scene and particles, in the frustum's own depth encoding (log depth when it is on). */
-  get depthTexture(): Texture | undefined {
-    return this.target.depthTexture;
+  /** The nearest particle's depth, packed in 24 bits of rgb (alpha 1 where a particle was drawn). */
+  get particleDepthTexture(): Texture | undefined {
+    return this.target.particleDepthTexture;
+  }
+
+  /** The scene's depth alone, in the frustum's own depth encoding (log depth when it is on). */
+  get sceneDepthTexture(): Texture | undefined {
+    return this.target.sceneDepthTexture;
   }
 
   /** A primitive starts using this group (balanced by {@link release}). */
@@ -130,24 +135,25 @@ export class ParticleVolumeFusion {
       this.volumes.length = 0;
       BoundingSphere.clone(bounds, this.boundingSphere);
       list.push(this.step as never);
-      this.preparePresent(frameState.context);
       return;
     }
     BoundingSphere.union(this.boundingSphere, bounds, this.boundingSphere);
   }
 
   private run(context: Context, passState: PassState): void {
-    const framebuffer = this.target.ensure(context);
+    this.target.ensure(context);
+    const framebuffer = this.target.framebuffer!;
     this.clearCommand ??= new ClearCommand({ color: new Color(0, 0, 0, 0) });
     this.clearCommand.framebuffer = framebuffer;
     this.clearCommand.execute(context, passState);
     copySceneDepth(context, passState, framebuffer);
+    copySceneDepth(context, passState, this.target.sceneDepthFramebuffer!);
     for (const draw of this.particleDraws) {
       draw.framebuffer = framebuffer;
       executeDraw(draw, context, passState);
     }
     if (this.volumes.length === 0) {
-      if (this.particleDraws.length > 0) executeDraw(this.presentCommand!, context, passState);
+      if (this.particleDraws.length > 0) executeDraw(this.preparePresent(context), context, passState);
       return;
     }
     this.volumes.forEach((volume, index) => {
@@ -156,7 +162,7 @@ export class ParticleVolumeFusion {
     });
   }
 
-  private preparePresent(context: Context): void {
+  private preparePresent(context: Context): DrawCommandType {
     this.presentState ??= RenderState.fromCache({
       depthTest: { enabled: false },
       depthMask: false,
@@ -176,6 +182,7 @@ export class ParticleVolumeFusion {
     this.presentCommand.shaderProgram = this.presentProgram;
     this.presentCommand.renderState = this.presentState;
     this.presentCommand.vertexArray = context.getViewportQuadVertexArray();
+    return this.presentCommand;
   }
 
   private freeGpu(): void {

@@ -362,7 +362,7 @@ export class TyphoonVolumePrimitive {
     scratchKey.silhouette = this.silhouetteOptions.enabled;
     scratchKey.logDepth = frameState.useLogDepth;
     const fusion = this.fused ? this.joinFusion(frameState) : undefined;
-    scratchKey.fusion = fusion === undefined ? "off" : this.edgeOptions.enabled ? "depth" : "composite";
+    scratchKey.fusion = fusion === undefined ? "off" : this.edgeOptions.enabled ? "fused-edges" : "fused";
     u.fusionLambda = this.lambda;
     this.renderer.queue(frameState, scratchKey, this.edgeOptions.enabled, fusion, this.boundingSphere);
   }

@@ -130,7 +130,7 @@ export class VolumeRenderer {
   }
 
   private prepareEdges(context: Context, logDepth: boolean, fused: boolean): void {
-    const target = this.ensureTarget(context);
+    const target = this.ensureTarget(context, fused ? 2 : 1);
     if (this.edgesProgram === undefined || this.edgesLogDepth !== logDepth || this.edgesFused !== fused) {
       this.edgesProgram?.destroy();
       this.edgesProgram = createEdgesProgram(context, logDepth, fused);
@@ -140,6 +140,7 @@ export class VolumeRenderer {
     this.raymarchCommand.framebuffer = target;
     this.raymarchCommand.renderState = this.overwriteState;
     this.uniforms.image = target.getColorTexture(0);
+    this.uniforms.volumeOpacity = fused ? target.getColorTexture(1) : undefined;
     this.edgesCommand.shaderProgram = this.edgesProgram;
     this.edgesCommand.vertexArray = this.raymarchCommand.vertexArray;
     this.edgesCommand.renderState = this.blendState;
@@ -148,7 +149,7 @@ export class VolumeRenderer {
   /** Counts what is alive (the transfer-function texture, the target's texture and framebuffer, programs). */
   counts(): VolumeResourceCounts {
     return {
-      textures: (this.table ? 1 : 0) + (this.target ? 1 : 0),
+      textures: (this.table ? 1 : 0) + (this.target?.numberOfColorAttachments ?? 0),
       framebuffers: this.target ? 1 : 0,
       programs: (this.raymarchProgram ? 1 : 0) + (this.edgesProgram ? 1 : 0),
     };
@@ -162,16 +163,18 @@ export class VolumeRenderer {
     this.uniforms.table = undefined;
   }
 
-  private ensureTarget(context: Context) {
+  /** The edge pass's target: the image, and when fused the volume's own opacity as attachment 1. */
+  private ensureTarget(context: Context, attachments: number) {
     const width = context.drawingBufferWidth;
     const height = context.drawingBufferHeight;
     const current = this.target;
     if (current !== undefined) {
       const texture = current.getColorTexture(0);
-      if (texture.width === width && texture.height === height) return current;
+      const same = texture.width === width && texture.height === height;
+      if (same && current.numberOfColorAttachments === attachments) return current;
       current.destroy();
     }
-    this.target = createTarget(context, width, height);
+    this.target = createTarget(context, width, height, attachments);
     return this.target;
   }
 
@@ -184,6 +187,7 @@ export class VolumeRenderer {
     this.target = this.target?.destroy();
     this.edgesProgram = this.edgesProgram?.destroy();
     this.uniforms.image = undefined;
+    this.uniforms.volumeOpacity = undefined;
   }
 }
 
@@ -219,20 +223,22 @@ function createTableTexture(context: Context, bytes: Uint8Array) {
   });
 }
 
-function createTarget(context: Context, width: number, height: number) {
-  const texture = new Texture({
-    context,
-    width,
-    height,
-    pixelFormat: PixelFormat.RGBA,
-    pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
-    flipY: false,
-    sampler: new Sampler({
-      wrapS: TextureWrap.CLAMP_TO_EDGE,
-      wrapT: TextureWrap.CLAMP_TO_EDGE,
-      minificationFilter: TextureMinificationFilter.NEAREST,
-      magnificationFilter: TextureMagnificationFilter.NEAREST,
-    }),
-  });
-  return new Framebuffer({ context, colorTextures: [texture], destroyAttachments: true });
+function createTarget(context: Context, width: number, height: number, attachments: number) {
+  const texture = () =>
+    new Texture({
+      context,
+      width,
+      height,
+      pixelFormat: PixelFormat.RGBA,
+      pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
+      flipY: false,
+      sampler: new Sampler({
+        wrapS: TextureWrap.CLAMP_TO_EDGE,
+        wrapT: TextureWrap.CLAMP_TO_EDGE,
+        minificationFilter: TextureMinificationFilter.NEAREST,
+        magnificationFilter: TextureMagnificationFilter.NEAREST,
+      }),
+    });
+  const colorTextures = Array.from({ length: attachments }, texture);
+  return new Framebuffer({ context, colorTextures, destroyAttachments: true });
 }

@@ -26,11 +26,10 @@ export interface RaymarchShaderKey {
   silhouette: boolean;
   logDepth: boolean;
   /**
-   * "off": unfused. "depth": stop at the shared framebuffer's depth, march only this frustum's slab, write the
-   * volume alone (the edge pass then blends it over the particles). "composite": as "depth", and blend over the
-   * particles here.
+   * "off": unfused. "fused": stop at the scene's depth, march only this frustum's slab and composite the nearest
+   * particle in. "fused-edges": as "fused", and also write the volume's own opacity for the edge pass.
    */
-  fusion: "off" | "depth" | "composite";
+  fusion: "off" | "fused" | "fused-edges";
 }
 
 /** True when two keys ask for the same shader text (compared field by field: no string per frame). */
@@ -65,7 +64,7 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
   );
   if (key.silhouette) defines.push("SILHOUETTE");
   if (key.fusion !== "off") defines.push("FUSION");
-  if (key.fusion === "composite") defines.push("FUSION_COMPOSITE");
+  if (key.fusion === "fused-edges") defines.push("FUSION_EDGES");
   // Read log depth from the globe depth texture without Cesium deriving a log-depth-writing shader (as voxels do).
   if (key.logDepth) defines.push("LOG_DEPTH_READ_ONLY");
   return defines;
@@ -94,7 +93,7 @@ export function createRaymarchProgram(context: Context, key: RaymarchShaderKey) 
   });
 }
 
-/** The edge-enhancement program; `fused`: it blends the volume over the particles (Eq. 12). */
+/** The edge-enhancement program; `fused`: it finds edges on the volume's own opacity (the image holds particles). */
 export function createEdgesProgram(context: Context, logDepth: boolean, fused: boolean) {
   const defines = logDepth ? ["LOG_DEPTH_READ_ONLY"] : [];
   if (fused) defines.push("FUSION");
@@ -102,7 +101,7 @@ export function createEdgesProgram(context: Context, logDepth: boolean, fused: b
     context,
     vertexShaderSource: new ShaderSource({ sources: [fullscreenVertex] }),
     fragmentShaderSource: new ShaderSource({
-      sources: [edgesFragment.replace("#include_fusion", fused ? fusionSource : "")],
+      sources: [edgesFragment],
       defines,
     }),
     attributeLocations: ATTRIBUTE_LOCATIONS,

@@ -56,9 +56,12 @@ export class VolumeUniforms {
 
   private readonly fusionMap: Record<string, () => unknown> = {
     u_particleColor: () => this.fusion?.particleColorTexture,
-    u_fusionDepth: () => this.fusion?.depthTexture,
+    u_particleDepth: () => this.fusion?.particleDepthTexture,
+    u_sceneDepth: () => this.fusion?.sceneDepthTexture,
     u_fusion: this.fusionUniform,
   };
+  /** The ray march's volume-only opacity (attachment 1 of the edge pass's target when fused). */
+  volumeOpacity: Texture | undefined;
 
   readonly raymarchMap: Record<string, () => unknown> = {
     u_volume0: () => this.volume0,
@@ -82,7 +85,7 @@ export class VolumeUniforms {
     u_image: () => this.image,
     u_edge: () => this.edge,
     u_edgeColor: () => this.edgeColor,
-    ...this.fusionMap,
+    u_volumeOpacity: () => this.volumeOpacity,
   };
 
   /** Copies the layout (geometry and height table) into the uniforms. */

@@ -40,9 +40,10 @@ test("order, ownership and leaks of the shared depth framebuffer", async () => {
   // Volume first or particles first in scene.primitives: the same pixels, to the byte.
   expect(result.pixels).toBe(160 * 120 * 4);
   expect(result.differing).toBe(0);
-  // Colour and depth textures, their framebuffer and the present program while either primitive lives.
-  expect(result.groupCounts.bothAlive).toEqual({ textures: 2, framebuffers: 1, programs: 1 });
-  expect(result.groupCounts.particlesAlive).toEqual({ textures: 2, framebuffers: 1, programs: 1 });
+  // Colour, packed depth and depth-test textures with their framebuffer, and the scene-depth copy with its own,
+  // while either primitive lives; the present program only once particles draw without a volume.
+  expect(result.groupCounts.bothAlive).toEqual({ textures: 4, framebuffers: 2, programs: 0 });
+  expect(result.groupCounts.particlesAlive).toEqual({ textures: 4, framebuffers: 2, programs: 1 });
   expect(result.groupCounts.noneAlive).toEqual({ textures: 0, framebuffers: 0, programs: 0 });
   // The counter sees the cycles' objects (each cycle makes its framebuffer, textures and programs anew)...
   expect(result.created.Framebuffer).toBeGreaterThanOrEqual(result.liveAfter.length);

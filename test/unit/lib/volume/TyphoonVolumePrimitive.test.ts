@@ -147,12 +147,12 @@ describe("shader key", () => {
       for (const b of modes)
         expect(sameKey({ ...base, interpolation: a }, { ...base, interpolation: b })).toBe(a === b);
     expect(sameKey(base, { ...base, logDepth: true })).toBe(false);
-    expect(sameKey(base, { ...base, fusion: "composite" })).toBe(false);
+    expect(sameKey(base, { ...base, fusion: "fused" })).toBe(false);
     expect(raymarchDefines(base)).not.toContain("FUSION");
-    expect(raymarchDefines({ ...base, fusion: "depth" })).toContain("FUSION");
-    expect(raymarchDefines({ ...base, fusion: "depth" })).not.toContain("FUSION_COMPOSITE");
-    expect(raymarchDefines({ ...base, fusion: "composite" })).toEqual(
-      expect.arrayContaining(["FUSION", "FUSION_COMPOSITE"]),
+    expect(raymarchDefines({ ...base, fusion: "fused" })).toContain("FUSION");
+    expect(raymarchDefines({ ...base, fusion: "fused" })).not.toContain("FUSION_EDGES");
+    expect(raymarchDefines({ ...base, fusion: "fused-edges" })).toEqual(
+      expect.arrayContaining(["FUSION", "FUSION_EDGES"]),
     );
     expect(new Set(modes.map((interpolation) => raymarchDefines({ ...base, interpolation }).join("\n"))).size).toBe(4);
   });
