@@ -5,9 +5,6 @@
 import { createOfflineViewer, setView } from "./shared/offline-viewer.js";
 import { showMessage } from "./shared/message.js";
 
-/** Both layers use the same vertical exaggeration, so the particles fly inside the volume. */
-const HEIGHT_EXAGGERATION = 30;
-
 async function start() {
   if (!CesiumTyphoon.isWebGL2Available()) {
     showMessage(CesiumTyphoon.WEBGL2_REQUIRED_MESSAGE);
@@ -32,12 +29,12 @@ async function start() {
       field,
       variable: "speed",
       valueRange: [0, 50],
-      heightExaggeration: HEIGHT_EXAGGERATION,
     }),
   );
-  const particles = viewer.scene.primitives.add(
-    new CesiumTyphoon.WindParticlePrimitive({ field, heightExaggeration: HEIGHT_EXAGGERATION }),
-  );
+  // Same field, same scene: the two fuse through the scene's shared depth framebuffer with no extra code, and
+  // share the default height exaggeration (CesiumTyphoon.DEFAULT_HEIGHT_EXAGGERATION), so the particles fly
+  // inside the volume.
+  const particles = viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field }));
   window.volume = volume;
   window.particles = particles;
 
@@ -49,6 +46,25 @@ async function start() {
   });
   document.getElementById("particle-legend").append(CesiumTyphoon.createSpeedLegend(particles.options.colorRamp));
   showValueUnderCursor(viewer, field, volume, units);
+  connectFusionPanel(volume);
+}
+
+/** The fusion toggle (volume.fusion) and λ (volume.fusionLambda), both changed at run time. */
+function connectFusionPanel(volume) {
+  const toggle = document.getElementById("fusion");
+  const lambda = document.getElementById("fusion-lambda");
+  const lambdaValue = document.getElementById("fusion-lambda-value");
+  toggle.checked = volume.fusion;
+  lambda.value = String(volume.fusionLambda);
+  const apply = () => {
+    volume.fusion = toggle.checked;
+    volume.fusionLambda = Number(lambda.value);
+    lambda.disabled = !toggle.checked;
+    lambdaValue.value = volume.fusionLambda.toFixed(2);
+  };
+  toggle.addEventListener("change", apply);
+  lambda.addEventListener("input", apply);
+  apply();
 }
 
 /** The clock spans the tile set's times and plays one simulated hour per second. */

@@ -53,6 +53,19 @@ test("examples/index.html shows the fused demo offline: globe, volume and partic
   expect(result.volumeOnly).not.toBe(result.bare);
   expect(result.particlesOnly).not.toBe(result.bare);
   expect(await page.$eval("#message", (element) => element.hidden)).toBe(true);
+
+  // The fusion panel drives volume.fusion and volume.fusionLambda at run time.
+  const before = await page.evaluate(() => ({ fusion: window.volume.fusion, lambda: window.volume.fusionLambda }));
+  expect(before).toEqual({ fusion: true, lambda: 0 });
+  await page.$eval("#fusion-lambda", (input) => {
+    input.value = "0.6";
+    input.dispatchEvent(new Event("input"));
+  });
+  expect(await page.evaluate(() => window.volume.fusionLambda)).toBeCloseTo(0.6, 6);
+  expect(await page.$eval("#fusion-lambda-value", (output) => output.value)).toBe("0.60");
+  await page.click("#fusion");
+  expect(await page.evaluate(() => window.volume.fusion)).toBe(false);
+  expect(await page.$eval("#fusion-lambda", (input) => input.disabled)).toBe(true);
   expect(problems).toEqual([]);
   await page.close();
 });
