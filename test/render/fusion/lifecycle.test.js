@@ -1,6 +1,7 @@
 // The fusion group's life cycle (issue 6, GPU hygiene): update order does not change the image, an explicit group
-// frees its framebuffer and program with the last primitive that uses it, and create / destroy cycles of both
-// primitives leave the live WebGL objects level.
+// frees its framebuffers and program with the last primitive that uses it, its framebuffer follows the drawing
+// buffer (resolutionScale), and create / destroy cycles of both primitives leave the live WebGL objects level.
+// Also logs the frame time fused and unfused (a figure for docs/fusion.md, not an assertion).
 import { startServer } from "../../../examples/server.js";
 import { launchBrowser, openPage } from "../harness/browser.js";
 import { SLAB_MANIFEST_URL, writeSlabTiles } from "./fusion-tiles.js";
@@ -44,6 +45,13 @@ test("order, ownership and leaks of the shared depth framebuffer", async () => {
   // while either primitive lives; the present program only once particles draw without a volume.
   expect(result.groupCounts.bothAlive).toEqual({ textures: 4, framebuffers: 2, programs: 0 });
   expect(result.groupCounts.particlesAlive).toEqual({ textures: 4, framebuffers: 2, programs: 1 });
+  expect(result.sizes.full).toEqual(result.sizes.drawingBuffer);
+  expect(result.sizes.half).toEqual(result.sizes.halfDrawingBuffer);
+  expect(result.sizes.half[0]).toBeLessThan(result.sizes.full[0]);
+  console.log(
+    `frame time, median of 12 at 160×120 (SwiftShader): fused ${result.frameMs.fused.toFixed(1)} ms, ` +
+      `unfused ${result.frameMs.unfused.toFixed(1)} ms`,
+  );
   expect(result.groupCounts.noneAlive).toEqual({ textures: 0, framebuffers: 0, programs: 0 });
   // The counter sees the cycles' objects (each cycle makes its framebuffer, textures and programs anew)...
   expect(result.created.Framebuffer).toBeGreaterThanOrEqual(result.liveAfter.length);

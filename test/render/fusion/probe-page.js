@@ -278,6 +278,34 @@ export async function runLifecycle(spec) {
   scene.primitives.add(particles);
   await renderUntilStarted(viewer, particles);
   const groupCounts = { bothAlive: group.counts() };
+  // The shared framebuffer follows the drawing buffer: resolutionScale halves it.
+  const sizeOf = () => [group.particleColorTexture.width, group.particleColorTexture.height];
+  const sizes = { full: sizeOf(), drawingBuffer: [scene.drawingBufferWidth, scene.drawingBufferHeight] };
+  viewer.resolutionScale = 0.5;
+  viewer.resize();
+  viewer.render();
+  sizes.half = sizeOf();
+  sizes.halfDrawingBuffer = [scene.drawingBufferWidth, scene.drawingBufferHeight];
+  viewer.resolutionScale = 1;
+  viewer.resize();
+  viewer.render();
+  // Cost of fusion: median frame time fused and unfused, alternating, same scene (SwiftShader: relative only).
+  const timings = { fused: [], unfused: [] };
+  const gl = scene.context._gl;
+  const pixel = new Uint8Array(4);
+  for (let i = 0; i < 12; i++) {
+    for (const fused of [true, false]) {
+      volume.fusion = fused;
+      const start = performance.now();
+      viewer.render();
+      // Reading a pixel waits for the GPU (gl.finish does not, across Chromium's GPU process).
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      timings[fused ? "fused" : "unfused"].push(performance.now() - start);
+    }
+  }
+  volume.fusion = true;
+  const median = (list) => list.sort((a, b) => a - b)[Math.floor(list.length / 2)];
+  const frameMs = { fused: median(timings.fused), unfused: median(timings.unfused) };
   scene.primitives.remove(volume);
   viewer.render();
   groupCounts.particlesAlive = group.counts();
@@ -303,5 +331,15 @@ export async function runLifecycle(spec) {
   const glError = scene.context._gl.getError();
   field.destroy();
   viewer.destroy();
-  return { differing, pixels: images[0].length, groupCounts, liveAfter, created: counter.created(), glError, errors };
+  return {
+    differing,
+    pixels: images[0].length,
+    groupCounts,
+    sizes,
+    frameMs,
+    liveAfter,
+    created: counter.created(),
+    glError,
+    errors,
+  };
 }
