@@ -260,6 +260,35 @@ export const ContextLimits = privateCesium.ContextLimits;
 export const TextureMinificationFilter = privateCesium.TextureMinificationFilter;
 export const TextureMagnificationFilter = privateCesium.TextureMagnificationFilter;
 export const TextureWrap = privateCesium.TextureWrap;
+
+/** An RGBA8 render target texture, sampled nearest (full-screen passes read it texel for texel). */
+export function createTargetTexture(context: Context, width: number, height: number): Texture {
+  return new privateCesium.Texture({
+    context,
+    width,
+    height,
+    pixelFormat: privateCesium.PixelFormat.RGBA,
+    pixelDatatype: privateCesium.PixelDatatype.UNSIGNED_BYTE,
+    sampler: clampedSampler(false),
+    flipY: false,
+  });
+}
+
+/** A sampler that clamps to the edge in every direction and filters `linear`ly or nearest. */
+export function clampedSampler(linear: boolean): Sampler {
+  const filter = linear
+    ? privateCesium.TextureMinificationFilter.LINEAR
+    : privateCesium.TextureMinificationFilter.NEAREST;
+  return new privateCesium.Sampler({
+    wrapS: privateCesium.TextureWrap.CLAMP_TO_EDGE,
+    wrapT: privateCesium.TextureWrap.CLAMP_TO_EDGE,
+    wrapR: privateCesium.TextureWrap.CLAMP_TO_EDGE,
+    minificationFilter: filter,
+    magnificationFilter: linear
+      ? privateCesium.TextureMagnificationFilter.LINEAR
+      : privateCesium.TextureMagnificationFilter.NEAREST,
+  });
+}
 /** Single-channel texture format (R16F / R32F with the datatypes below) and RGBA (RGBA8 lookup tables and targets). */
 export const PixelFormat = privateCesium.PixelFormat;
 /** HALF_FLOAT (R16F, linearly filterable on WebGL2), FLOAT (R32F, linear only with OES_texture_float_linear), UNSIGNED_BYTE (RGBA8). */

@@ -12,23 +12,13 @@ import {
   Framebuffer,
   PixelDatatype,
   PixelFormat,
-  Sampler,
   Texture,
-  TextureMagnificationFilter,
-  TextureMinificationFilter,
-  TextureWrap,
+  clampedSampler,
+  createTargetTexture,
   type Context,
   type Framebuffer as FramebufferType,
   type Texture as TextureType,
 } from "../cesium/private";
-
-const nearest = () =>
-  new Sampler({
-    wrapS: TextureWrap.CLAMP_TO_EDGE,
-    wrapT: TextureWrap.CLAMP_TO_EDGE,
-    minificationFilter: TextureMinificationFilter.NEAREST,
-    magnificationFilter: TextureMagnificationFilter.NEAREST,
-  });
 
 /** The colour and depth textures and the framebuffer over them. */
 export class FusionFramebuffer {
@@ -42,16 +32,7 @@ export class FusionFramebuffer {
     const current = this.framebufferNow?.getColorTexture(0);
     if (current !== undefined && current.width === width && current.height === height) return;
     this.destroy();
-    const rgba8 = () =>
-      new Texture({
-        context,
-        width,
-        height,
-        pixelFormat: PixelFormat.RGBA,
-        pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
-        sampler: nearest(),
-        flipY: false,
-      });
+    const rgba8 = () => createTargetTexture(context, width, height);
     // The format of Cesium's own scene depth, so that blitFramebuffer may copy it.
     const depthStencil = () =>
       new Texture({
@@ -60,7 +41,7 @@ export class FusionFramebuffer {
         height,
         pixelFormat: PixelFormat.DEPTH_STENCIL,
         pixelDatatype: PixelDatatype.UNSIGNED_INT_24_8,
-        sampler: nearest(),
+        sampler: clampedSampler(false),
         flipY: false,
       });
     this.framebufferNow = new Framebuffer({

@@ -15,13 +15,9 @@ import {
   DrawCommand,
   Pass,
   RenderState,
-  Sampler,
   ShaderProgram,
   ShaderSource,
   Texture,
-  TextureMagnificationFilter,
-  TextureMinificationFilter,
-  TextureWrap,
   createVertexArray,
   releaseRenderState,
   type Context,
@@ -30,6 +26,7 @@ import {
   type ShaderProgram as ShaderProgramType,
   type Texture as TextureType,
   type VertexArray,
+  clampedSampler,
 } from "../cesium/private";
 import type { VolumeBounds } from "../field/fieldTypes";
 import drawFrag from "../../glsl/particles/draw.frag.glsl";
@@ -118,12 +115,7 @@ export class ParticleDraw {
         height: 1,
         pixelFormat: PixelFormat.RGBA,
         pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
-        sampler: new Sampler({
-          wrapS: TextureWrap.CLAMP_TO_EDGE,
-          wrapT: TextureWrap.CLAMP_TO_EDGE,
-          minificationFilter: TextureMinificationFilter.LINEAR,
-          magnificationFilter: TextureMagnificationFilter.LINEAR,
-        }),
+        sampler: clampedSampler(true),
         flipY: false,
         source,
       });

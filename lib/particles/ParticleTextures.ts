@@ -2,14 +2,11 @@ import { PixelDatatype, PixelFormat, RuntimeError } from "cesium";
 import {
   ContextLimits,
   Framebuffer,
-  Sampler,
   Texture,
-  TextureMagnificationFilter,
-  TextureMinificationFilter,
-  TextureWrap,
   type Context,
   type Framebuffer as FramebufferType,
   type Texture as TextureType,
+  clampedSampler,
 } from "../cesium/private";
 
 /** The message for GPUs that cannot render into float textures. */
@@ -30,14 +27,6 @@ export interface StateSet {
   readonly framebuffer: FramebufferType;
 }
 
-const nearestSampler = (): InstanceType<typeof Sampler> =>
-  new Sampler({
-    wrapS: TextureWrap.CLAMP_TO_EDGE,
-    wrapT: TextureWrap.CLAMP_TO_EDGE,
-    minificationFilter: TextureMinificationFilter.NEAREST,
-    magnificationFilter: TextureMagnificationFilter.NEAREST,
-  });
-
 function floatTexture(context: Context, width: number, height: number): TextureType {
   return new Texture({
     context,
@@ -45,7 +34,7 @@ function floatTexture(context: Context, width: number, height: number): TextureT
     height,
     pixelFormat: PixelFormat.RGBA,
     pixelDatatype: PixelDatatype.FLOAT,
-    sampler: nearestSampler(),
+    sampler: clampedSampler(false),
     flipY: false,
   });
 }

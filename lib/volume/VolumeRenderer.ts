@@ -20,15 +20,13 @@ import {
   PixelDatatype,
   PixelFormat,
   RenderState,
-  Sampler,
   Texture,
-  TextureMagnificationFilter,
-  TextureMinificationFilter,
-  TextureWrap,
   type Context,
   type FrameState,
   type RenderState as RenderStateType,
   type ShaderProgram,
+  clampedSampler,
+  createTargetTexture,
 } from "../cesium/private";
 import { TRANSFER_FUNCTION_SIZE } from "./volumeDefaults";
 import { createEdgesProgram, createRaymarchProgram, sameKey, type RaymarchShaderKey } from "./volumeShaders";
@@ -213,32 +211,12 @@ function createTableTexture(context: Context, bytes: Uint8Array) {
     pixelFormat: PixelFormat.RGBA,
     pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
     flipY: false,
-    sampler: new Sampler({
-      wrapS: TextureWrap.CLAMP_TO_EDGE,
-      wrapT: TextureWrap.CLAMP_TO_EDGE,
-      minificationFilter: TextureMinificationFilter.LINEAR,
-      magnificationFilter: TextureMagnificationFilter.LINEAR,
-    }),
+    sampler: clampedSampler(true),
     source: { width: TRANSFER_FUNCTION_SIZE, height: 1, arrayBufferView: bytes },
   });
 }
 
 function createTarget(context: Context, width: number, height: number, attachments: number) {
-  const texture = () =>
-    new Texture({
-      context,
-      width,
-      height,
-      pixelFormat: PixelFormat.RGBA,
-      pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
-      flipY: false,
-      sampler: new Sampler({
-        wrapS: TextureWrap.CLAMP_TO_EDGE,
-        wrapT: TextureWrap.CLAMP_TO_EDGE,
-        minificationFilter: TextureMinificationFilter.NEAREST,
-        magnificationFilter: TextureMagnificationFilter.NEAREST,
-      }),
-    });
-  const colorTextures = Array.from({ length: attachments }, texture);
+  const colorTextures = Array.from({ length: attachments }, () => createTargetTexture(context, width, height));
   return new Framebuffer({ context, colorTextures, destroyAttachments: true });
 }

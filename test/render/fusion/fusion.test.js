@@ -1,8 +1,9 @@
 // Golden images of the fused sample typhoon (paper Supplementary Fig. 7A–C and 8A–B): fused from the south, the
 // same view unfused, and the combined top and side views. Also checks that fusion and λ change the oblique view;
 // the probes (probes.test.js) measure what they change it to.
-import { compareWithGolden, DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
-import { listCases, openSession } from "../harness/session.js";
+import { DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
+import { describeGoldenCases } from "../harness/golden-suite.js";
+import { openSession } from "../harness/session.js";
 import { makeSampleTiles } from "../volume/tiles.js";
 
 /** @type {Awaited<ReturnType<typeof openSession>>} */
@@ -15,24 +16,7 @@ afterAll(async () => {
   await session?.close();
 });
 
-const cases = listCases("fusion");
-/** @type {Record<string, any>} */
-const rendered = {};
-
-describe.each(cases)("fusion/$name", ({ name, dir, spec }) => {
-  beforeAll(async () => {
-    rendered[name] = await session.render(spec);
-  });
-
-  test("renders with no page, console or WebGL error", () => {
-    expect(rendered[name].problems).toEqual([]);
-  });
-
-  test("matches its golden image", () => {
-    const result = compareWithGolden(dir, rendered[name].image, spec.tolerance ?? DEFAULT_TOLERANCE);
-    if (!result.ok) throw new Error(result.message);
-  });
-});
+const { cases, rendered } = describeGoldenCases("fusion", () => session);
 
 describe("what the goldens show", () => {
   const byName = Object.fromEntries(cases.map((c) => [c.name, c.spec]));

@@ -5,8 +5,9 @@ import { PNG } from "pngjs";
 import path from "node:path";
 import { main } from "../../../data-tools/cli/main.js";
 import { REPO_ROOT } from "../../../examples/server.js";
-import { compareWithGolden, DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
-import { listCases, openSession } from "../harness/session.js";
+import { DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
+import { describeGoldenCases } from "../harness/golden-suite.js";
+import { openSession } from "../harness/session.js";
 
 const WORK = path.join(REPO_ROOT, ".tmp/render-particles-typhoon");
 
@@ -28,24 +29,7 @@ afterAll(async () => {
   rmSync(WORK, { recursive: true, force: true });
 });
 
-const cases = listCases("particles");
-
-describe.each(cases)("particles/$name", ({ dir, spec }) => {
-  /** @type {Awaited<ReturnType<typeof session.render>>} */
-  let rendered;
-  beforeAll(async () => {
-    rendered = await session.render(spec);
-  });
-
-  test("renders with no page, console or WebGL error", () => {
-    expect(rendered.problems).toEqual([]);
-  });
-
-  test("matches its golden image", () => {
-    const result = compareWithGolden(dir, rendered.image, spec.tolerance ?? DEFAULT_TOLERANCE);
-    if (!result.ok) throw new Error(result.message);
-  });
-});
+const { cases } = describeGoldenCases("particles", () => session);
 
 // The particles must be what the goldens show: the same scene with show = false differs from the golden.
 test("with show = false the top view loses what its golden shows", async () => {

@@ -2,8 +2,9 @@
 // section, edge enhancement, two clock times. Also checks that a golden
 // really shows the volume, and that the oblique view comes out the same with
 // log depth off and MSAA on.
-import { compareWithGolden, DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
-import { listCases, openSession } from "../harness/session.js";
+import { DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
+import { describeGoldenCases } from "../harness/golden-suite.js";
+import { openSession } from "../harness/session.js";
 import { makeSampleTiles } from "./tiles.js";
 
 /** @type {Awaited<ReturnType<typeof openSession>>} */
@@ -16,24 +17,7 @@ afterAll(async () => {
   await session?.close();
 });
 
-const cases = listCases("volume");
-/** @type {Record<string, Awaited<ReturnType<typeof session.render>>>} */
-const rendered = {};
-
-describe.each(cases)("volume/$name", ({ name, dir, spec }) => {
-  beforeAll(async () => {
-    rendered[name] = await session.render(spec);
-  });
-
-  test("renders with no page, console or WebGL error", () => {
-    expect(rendered[name].problems).toEqual([]);
-  });
-
-  test("matches its golden image", () => {
-    const result = compareWithGolden(dir, rendered[name].image, spec.tolerance ?? DEFAULT_TOLERANCE);
-    if (!result.ok) throw new Error(result.message);
-  });
-});
+const { cases, rendered } = describeGoldenCases("volume", () => session);
 
 describe("what the goldens show", () => {
   const byName = Object.fromEntries(cases.map((c) => [c.name, c.spec]));
