@@ -35,7 +35,7 @@ export interface ParticleSnapshot {
  *
  * @example
  * const field = await TyphoonField.fromUrl("tiles/manifest.json");
- * const particles = viewer.scene.primitives.add(new WindParticlePrimitive({ field, count: 8192, integrator: "rk4" }));
+ * const particles = viewer.scene.primitives.add(new WindParticlePrimitive({ field, particleCount: 8192, integrator: "rk4" }));
  * particles.setOptions({ widthPx: 2, trailLength: 24 });
  *
  * Performance: per frame one update pass (one texel per particle, see docs/particles.md for the texture fetches
@@ -112,7 +112,7 @@ export class WindParticlePrimitive {
 
   /**
    * Changes options at run time. Each is checked as in the constructor. Only what depends on a changed option
-   * is rebuilt: `count` and `trailLength` reallocate the particle textures (freeing the old ones at once) and
+   * is rebuilt: `particleCount` and `trailLength` reallocate the particle textures (freeing the old ones at once) and
    * respawn; `seed` and `levels` respawn; `integrator`, `verticalMotion` and `smoothTrails` recompile one shader
    * on the next frame; `colorRamp` re-uploads 1 KiB; the rest are uniforms.
    */
@@ -126,7 +126,7 @@ export class WindParticlePrimitive {
       (next as Record<string, unknown>)[name] = checkOption(name, value as never, heightCount);
     }
     const changed = (name: keyof ResolvedParticleOptions): boolean => next[name] !== this.opts[name];
-    if (changed("count") || changed("trailLength")) this.freeTextures();
+    if (changed("particleCount") || changed("trailLength")) this.freeTextures();
     if (changed("seed") || changed("levels")) this.needsReset = true;
     if (changed("colorRamp")) this.rampDirty = true;
     if (changed("show") && next.show) this.clock.restart();
@@ -175,7 +175,7 @@ export class WindParticlePrimitive {
 
   private ensureResources(context: Context, withW: boolean): ParticleTextures {
     if (this.textures === undefined) {
-      this.textures = new ParticleTextures(context, this.opts.count, this.opts.trailLength);
+      this.textures = new ParticleTextures(context, this.opts.particleCount, this.opts.trailLength);
       this.needsReset = true;
     }
     const key = this.shaderKey;
@@ -255,7 +255,7 @@ export class WindParticlePrimitive {
     );
     d.headSlot = this.headSlot;
     const { opts } = this;
-    this.draw.prepare(context, textures, opts.count, opts.smoothTrails, fs.useLogDepth, this.wind.u!.bounds);
+    this.draw.prepare(context, textures, opts.particleCount, opts.smoothTrails, fs.useLogDepth, this.wind.u!.bounds);
     this.fusion!.submitParticles(fs, this.draw.command, this.draw.boundingSphere);
   }
 
@@ -272,9 +272,9 @@ export class WindParticlePrimitive {
       throw new DeveloperError("WindParticlePrimitive.placeParticles: call it after the first frame drew particles.");
     }
     const placed = positions.length / 3;
-    if (!Number.isInteger(placed) || placed > this.opts.count) {
+    if (!Number.isInteger(placed) || placed > this.opts.particleCount) {
       throw new DeveloperError(
-        `WindParticlePrimitive.placeParticles: positions must hold (lon, lat, height) triples, at most count = ${this.opts.count}; got ${positions.length} numbers.`,
+        `WindParticlePrimitive.placeParticles: positions must hold (lon, lat, height) triples, at most particleCount = ${this.opts.particleCount}; got ${positions.length} numbers.`,
       );
     }
     const texels = textures.width * textures.height;
@@ -302,9 +302,9 @@ export class WindParticlePrimitive {
     if (textures === undefined || this.context === undefined || this.stepCounter === 0) return undefined;
     const texels = textures.width * textures.height * 4;
     const read = (texture: typeof textures.read.position) =>
-      readFloatTexture(this.context!, texture, new Float32Array(texels)).subarray(0, this.opts.count * 4);
+      readFloatTexture(this.context!, texture, new Float32Array(texels)).subarray(0, this.opts.particleCount * 4);
     return {
-      count: this.opts.count,
+      count: this.opts.particleCount,
       position: read(textures.read.position),
       velocity: read(textures.read.velocity),
       state: read(textures.read.state),

@@ -20,7 +20,7 @@ export interface WindParticleOptions {
   /** The field the particles move through; it must hold variables with roles "u" and "v". */
   readonly field: TyphoonField;
   readonly show?: boolean;
-  readonly count?: number;
+  readonly particleCount?: number;
   readonly speedFactor?: number;
   readonly clockDriven?: boolean;
   readonly maximumStepS?: number;
@@ -55,7 +55,7 @@ export const PARTICLE_DEFAULTS: Readonly<ResolvedParticleOptions> = Object.freez
   /** Draw and advance the particles. While false nothing is simulated or drawn. */
   show: true,
   /** Number of particles. Changing it reallocates the state textures and respawns every particle. */
-  count: 4096,
+  particleCount: 4096,
   /**
    * Simulated seconds per rendered second, used while the clock stands still (or `clockDriven` is false):
    * a step advances `speedFactor × wall-clock seconds since the last frame`, so motion does not depend on the
@@ -146,7 +146,7 @@ export function checkOption<K extends keyof ResolvedParticleOptions>(
     case "requestRenderWhileAnimating":
       if (typeof v !== "boolean") fail(name, "true or false", v);
       break;
-    case "count":
+    case "particleCount":
       checkNumber(name, v, 1, PARTICLE_LIMITS.maximumCount, true);
       break;
     case "speedFactor":

@@ -97,7 +97,7 @@ function makeParticles(field, fusionGroup) {
   return new CesiumTyphoon.WindParticlePrimitive({
     field,
     fusionGroup,
-    count: 16,
+    particleCount: 16,
     speedFactor: 0,
     lifetimeRangeS: [1e9, 1e9],
     dropRatePerHour: 0,

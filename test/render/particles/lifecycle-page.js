@@ -93,7 +93,7 @@ export async function runDensity({ manifestUrl, steps, count }) {
   let wallMs = 0;
   const particles = new CesiumTyphoon.WindParticlePrimitive({
     field,
-    count,
+    particleCount: count,
     seed: 3,
     levels: [0, 1, 2, 3],
     speedFactor: 30000,
@@ -141,7 +141,7 @@ export async function runCycles({ manifestUrl, cycles }) {
   const liveAfter = [];
   let destroyedAll = true;
   for (let c = 0; c < cycles; c++) {
-    const particles = new CesiumTyphoon.WindParticlePrimitive({ field, count: 256, smoothTrails: c % 2 === 1 });
+    const particles = new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 256, smoothTrails: c % 2 === 1 });
     viewer.scene.primitives.add(particles);
     await start(viewer, particles);
     viewer.render();
@@ -166,7 +166,7 @@ export async function runOptionChanges({ manifestUrl, changes }) {
     "2017-08-23T04:00:00Z",
   );
   let wallMs = 0;
-  const particles = new CesiumTyphoon.WindParticlePrimitive({ field, count: 256, wallClockMs: () => wallMs });
+  const particles = new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 256, wallClockMs: () => wallMs });
   viewer.scene.primitives.add(particles);
   await start(viewer, particles);
   viewer.render();
@@ -216,7 +216,7 @@ export async function runRequestRender({ manifestUrl }) {
   scene.requestRenderMode = true;
   scene.maximumRenderTimeChange = Infinity;
   let wallMs = 0;
-  const particles = new CesiumTyphoon.WindParticlePrimitive({ field, count: 64, wallClockMs: () => wallMs });
+  const particles = new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 64, wallClockMs: () => wallMs });
   scene.primitives.add(particles);
   // Only requested frames render: the particles start because they ask for frames while the field loads.
   for (let frame = 0; frame < 300 && particles.stepCount === 0; frame++) {

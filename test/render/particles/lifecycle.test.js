@@ -97,7 +97,7 @@ test("run-time option changes rebuild only what depends on them", async () => {
     { integrator: "rk4" },
     { smoothTrails: true },
     { trailLength: 24 },
-    { count: 512 },
+    { particleCount: 512 },
   ];
   const result = await inPage("runOptionChanges", { changes });
   expect(result.problems).toEqual([]);
@@ -110,8 +110,8 @@ test("run-time option changes rebuild only what depends on them", async () => {
   expect([byName.integrator.programs, byName.integrator.textures]).toEqual([1, 0]);
   expect([byName.smoothTrails.programs, byName.smoothTrails.textures]).toEqual([1, 0]);
   expect(byName.trailLength.textures).toBe(7);
-  expect(byName.count.textures).toBe(7);
-  expect(byName.count.count).toBe(512);
+  expect(byName.particleCount.textures).toBe(7);
+  expect(byName.particleCount.count).toBe(512);
   // The simulation kept running through every change, and all particles are alive after each.
   for (const r of result.results) {
     expect(r.steps).toBe(2);

@@ -28,7 +28,7 @@ export async function runTracking(spec) {
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifestUrl, { preferFloatTextures: true });
   const particles = new CesiumTyphoon.WindParticlePrimitive({
     field,
-    count: spec.count,
+    particleCount: spec.count,
     integrator: spec.integrator,
     seed: spec.seed,
     speedFactor: 0,

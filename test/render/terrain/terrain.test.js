@@ -122,7 +122,7 @@ async function renderParticleRidge(extra) {
       target: "particles",
       manifestUrl: manifest,
       particles: {
-        count: 600,
+        particleCount: 600,
         seed: 42,
         levels: [0, 2],
         trailLength: 8,

@@ -35,13 +35,13 @@ test("invalid options are refused in the constructor and in setOptions, naming t
   const field = await fieldWith(["u", "v"]);
   expect(() => new WindParticlePrimitive({ field, integrator: "rk5" as never })).toThrow(/integrator must be/);
   expect(() => new WindParticlePrimitive({ field, levels: [3] })).toThrow(/levels must be .* in \[0, 2\]/);
-  const particles = new WindParticlePrimitive({ field, count: 64 });
+  const particles = new WindParticlePrimitive({ field, particleCount: 64 });
   expect(() => particles.setOptions({ trailLength: 100 })).toThrow(/trailLength must be a whole number in \[2, 64\]/);
   // A refused setOptions changes nothing.
-  expect(() => particles.setOptions({ widthPx: 3, count: -1 })).toThrow(/count/);
+  expect(() => particles.setOptions({ widthPx: 3, particleCount: -1 })).toThrow(/particleCount/);
   expect(particles.options.widthPx).toBe(1.5);
   particles.setOptions({ widthPx: 3, integrator: "rk4" });
-  expect(particles.options).toMatchObject({ widthPx: 3, integrator: "rk4", count: 64 });
+  expect(particles.options).toMatchObject({ widthPx: 3, integrator: "rk4", particleCount: 64 });
 });
 
 test("without WebGL2, or without float render targets, the first render frame says so", async () => {

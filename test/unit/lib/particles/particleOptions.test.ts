@@ -8,8 +8,8 @@ import {
 } from "../../../../lib/particles/particleOptions";
 
 test("resolveOptions fills every option from PARTICLE_DEFAULTS and keeps what is given", () => {
-  const resolved = resolveOptions({ field: {} as never, count: 100, integrator: "rk4" }, 5);
-  expect(resolved.count).toBe(100);
+  const resolved = resolveOptions({ field: {} as never, particleCount: 100, integrator: "rk4" }, 5);
+  expect(resolved.particleCount).toBe(100);
   expect(resolved.integrator).toBe("rk4");
   expect(resolved.speedFactor).toBe(PARTICLE_DEFAULTS.speedFactor);
   expect(Object.keys(resolved).sort()).toEqual(Object.keys(PARTICLE_DEFAULTS).sort());
@@ -17,8 +17,8 @@ test("resolveOptions fills every option from PARTICLE_DEFAULTS and keeps what is
 });
 
 test.each([
-  ["count", 0, /count must be a whole number in \[1, 1048576\], got 0/],
-  ["count", 10.5, /count must be a whole number/],
+  ["particleCount", 0, /particleCount must be a whole number in \[1, 1048576\], got 0/],
+  ["particleCount", 10.5, /particleCount must be a whole number/],
   ["speedFactor", -1, /speedFactor must be a number in \[0, /],
   ["integrator", "rk3", /integrator must be "euler", "rk2" or "rk4", got "rk3"/],
   ["trailLength", 1, /trailLength must be a whole number in \[2, 64\]/],
