@@ -9,6 +9,8 @@ export { TyphoonField } from "./field/TyphoonField";
 export type {
   FieldVariable,
   TyphoonFieldError,
+  TyphoonFieldTileError,
+  TyphoonFieldContextLostError,
   TyphoonFieldOptions,
   VolumeBounds,
   VolumeTextures,

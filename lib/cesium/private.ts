@@ -294,6 +294,12 @@ export const PixelFormat = privateCesium.PixelFormat;
 /** HALF_FLOAT (R16F, linearly filterable on WebGL2), FLOAT (R32F, linear only with OES_texture_float_linear), UNSIGNED_BYTE (RGBA8). */
 export const PixelDatatype = privateCesium.PixelDatatype;
 
+/** True once the WebGL context is lost (then every GL call is a no-op and shaders fail to link). */
+export function isContextLost(context: Context): boolean {
+  // Test doubles of the context carry no _gl.
+  return context._gl?.isContextLost() ?? false;
+}
+
 /** The private `scene.context`; Cesium.d.ts does not declare it. */
 export function contextOf(scene: Cesium.Scene): Context {
   return (scene as unknown as { context: Context }).context;

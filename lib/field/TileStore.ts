@@ -20,6 +20,10 @@ export interface TileStoreOptions {
   readonly decoder: TileDecoder;
   /** Bytes of decoded tiles kept on the CPU. */
   readonly cpuMemoryBudgetBytes: number;
+  /** Per try, ms. */
+  readonly timeoutMs: number;
+  /** Before the first retry, ms. */
+  readonly retryDelayMs: number;
   readonly onFailure: (failure: TileFailure) => void;
 }
 
@@ -61,6 +65,8 @@ export class TileStore {
     this.decoder = options.decoder;
     this.loader = new TileLoader({
       fetch: options.fetch,
+      timeoutMs: options.timeoutMs,
+      retryDelayMs: options.retryDelayMs,
       onFailure: (failure) => this.reportFailure(failure, options),
     });
   }

@@ -57,6 +57,7 @@ export class TyphoonField {
   readonly variables: Readonly<Record<string, FieldVariable>>;
   /** Raised once per tile that failed every retry; rendering goes on with the last good data. */
   readonly errorEvent = new Event<(error: TyphoonFieldError) => void>();
+  private contextLostReported = false;
   /** The validated manifest. */
   readonly manifest: Manifest;
 
@@ -82,6 +83,8 @@ export class TyphoonField {
       allowCrossOriginTiles: options.allowCrossOriginTiles ?? FIELD_DEFAULTS.allowCrossOriginTiles,
       maximumScreenSpaceError: options.maximumScreenSpaceError ?? FIELD_DEFAULTS.maximumScreenSpaceError,
       preferFloatTextures: options.preferFloatTextures ?? FIELD_DEFAULTS.preferFloatTextures,
+      tileTimeoutMs: options.tileTimeoutMs ?? FIELD_DEFAULTS.tileTimeoutMs,
+      tileRetryDelayMs: options.tileRetryDelayMs ?? FIELD_DEFAULTS.tileRetryDelayMs,
     };
     const variables: Record<string, FieldVariable> = {};
     for (const [name, v] of Object.entries(manifest.variables)) {
@@ -104,6 +107,8 @@ export class TyphoonField {
         workerMinimumBytes: options.decodeWorkerMinimumBytes,
       }),
       cpuMemoryBudgetBytes: this.options.cpuMemoryBudgetBytes,
+      timeoutMs: this.options.tileTimeoutMs,
+      retryDelayMs: this.options.tileRetryDelayMs,
       onFailure: (failure) => this.raiseError(failure),
     });
     this.textures = new TextureStore(this.tiles, this.options.gpuMemoryBudgetBytes);
@@ -363,11 +368,30 @@ export class TyphoonField {
   }
 
   private raiseError(failure: TileFailure): void {
-    const error: TyphoonFieldError = { ...failure, message: `Tile ${failure.url} failed to load: ${failure.message}` };
+    this.report({ ...failure, kind: "tile", message: `Tile ${failure.url} failed to load: ${failure.message}` });
+  }
+
+  /**
+   * Called by a primitive that finds the WebGL context lost: raises one "context-lost" error on {@link errorEvent}
+   * (later calls do nothing). The primitives stop drawing; the field's textures went with the context.
+   */
+  reportContextLost(primitive: string): void {
+    if (this.contextLostReported) return;
+    this.contextLostReported = true;
+    this.report({
+      kind: "context-lost",
+      primitive,
+      message:
+        `${primitive}: the WebGL context was lost (GPU reset or reclaimed by the browser); the typhoon layers stopped ` +
+        "drawing. Reload the page, or create a new Viewer and new primitives, to draw them again.",
+    });
+  }
+
+  private report(error: TyphoonFieldError): void {
     try {
       this.errorEvent.raiseEvent(error);
     } catch (listenerError) {
-      // A throwing listener must not turn a reported tile failure into an unhandled rejection.
+      // A throwing listener must not turn a reported failure into an unhandled rejection or an exception in update().
       console.error(listenerError);
     }
   }
@@ -415,7 +439,14 @@ function checkOptions(options: TyphoonFieldOptions): void {
       `TyphoonField.fromUrl: options.decodeWorkerMinimumBytes must be a number ≥ 0, got ${String(options.decodeWorkerMinimumBytes)}.`,
     );
   }
-  for (const key of ["gpuMemoryBudgetBytes", "cpuMemoryBudgetBytes", "maximumScreenSpaceError"] as const) {
+  const positive = [
+    "gpuMemoryBudgetBytes",
+    "cpuMemoryBudgetBytes",
+    "maximumScreenSpaceError",
+    "tileTimeoutMs",
+    "tileRetryDelayMs",
+  ] as const;
+  for (const key of positive) {
     const value = options[key];
     if (value !== undefined && !(typeof value === "number" && value > 0)) {
       throw new DeveloperError(`TyphoonField.fromUrl: options.${key} must be a number > 0, got ${String(value)}.`);

@@ -29,6 +29,10 @@ export interface TyphoonFieldOptions {
    * less than a worker round trip costs to set up. Default 256 KiB (about 12 ms of decoding, measured).
    */
   readonly decodeWorkerMinimumBytes?: number;
+  /** A tile request that has not delivered its bytes by then is aborted and retried, ms. Default 20 000. */
+  readonly tileTimeoutMs?: number;
+  /** Wait before the first retry of a failed tile, ms; doubles per retry (4 tries, waits capped at 8 s). Default 500. */
+  readonly tileRetryDelayMs?: number;
 }
 
 /** The defaults of {@link TyphoonFieldOptions}. */
@@ -42,6 +46,10 @@ export const FIELD_DEFAULTS = {
   /** Pixels. */
   maximumScreenSpaceError: 16,
   preferFloatTextures: false,
+  /** Milliseconds. */
+  tileTimeoutMs: 20000,
+  /** Milliseconds. */
+  tileRetryDelayMs: 500,
   /**
    * Whole-level textures the budget must hold at once: the pair on screen and
    * the next pair streaming in behind it.
@@ -92,8 +100,12 @@ export interface VolumeTextures {
   bounds: VolumeBounds;
 }
 
-/** What `errorEvent` reports: a tile that failed every retry. The field keeps showing the last good data. */
-export interface TyphoonFieldError {
+/** What `errorEvent` reports: a tile that failed every retry, or the WebGL context lost. */
+export type TyphoonFieldError = TyphoonFieldTileError | TyphoonFieldContextLostError;
+
+/** A tile that failed every retry. The field keeps showing the last good data. */
+export interface TyphoonFieldTileError {
+  readonly kind: "tile";
   readonly message: string;
   readonly url: string;
   readonly variable: string;
@@ -102,4 +114,15 @@ export interface TyphoonFieldError {
   readonly x: number;
   readonly y: number;
   readonly attempts: number;
+}
+
+/**
+ * The WebGL context was lost (the GPU was reset, or the browser reclaimed it): the primitives that draw this field
+ * stop issuing commands, without throwing, until the page makes a new viewer. Reported once per field.
+ */
+export interface TyphoonFieldContextLostError {
+  readonly kind: "context-lost";
+  readonly message: string;
+  /** The primitive that noticed first. */
+  readonly primitive: string;
 }

@@ -1,5 +1,11 @@
 import { DeveloperError, RuntimeError } from "cesium";
-import { createOncePerFrameCommand, readFloatTexture, type Context, type FrameState } from "../cesium/private";
+import {
+  createOncePerFrameCommand,
+  isContextLost,
+  readFloatTexture,
+  type Context,
+  type FrameState,
+} from "../cesium/private";
 import { drawnHeightMap } from "../fusion/drawnHeight";
 import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import { assertWebGL2 } from "../cesium/webgl2";
@@ -143,6 +149,10 @@ export class WindParticlePrimitive {
     const fs = frameState as FrameState;
     if (!this.opts.show || !fs.passes.render) return;
     const context = fs.context;
+    if (isContextLost(context)) {
+      this.field.reportContextLost("WindParticlePrimitive");
+      return;
+    }
     if (this.context !== context) this.checkContext(context);
     const withW = this.opts.verticalMotion && this.names.w !== undefined;
     const timeMs = toTimeMs(fs.time, "frameState.time");

@@ -1,5 +1,5 @@
 import { BoundingSphere, DeveloperError, Intersect, JulianDate, SceneMode, type Camera, type Cartesian2 } from "cesium";
-import type { FrameState } from "../cesium/private";
+import { isContextLost, type FrameState } from "../cesium/private";
 import { assertWebGL2 } from "../cesium/webgl2";
 import { TyphoonField } from "../field/TyphoonField";
 import type { MarchSettings } from "./cpuRayCaster";
@@ -314,6 +314,10 @@ export class TyphoonVolumePrimitive {
   update(frameState: FrameState): void {
     if (!this.show || !frameState.passes.render || frameState.mode !== SceneMode.SCENE3D) return;
     assertWebGL2(frameState.context, "TyphoonVolumePrimitive");
+    if (isContextLost(frameState.context)) {
+      this.field.reportContextLost("TyphoonVolumePrimitive");
+      return;
+    }
     const textures = this.field.getVolumeTextures(frameState, this.variable, frameState.time);
     if (textures === undefined) return;
     const { texture0 } = textures;

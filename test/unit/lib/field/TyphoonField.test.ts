@@ -81,6 +81,21 @@ describe("TyphoonField (CPU side)", () => {
     await expect(
       TyphoonField.fromUrl(`${BASE}manifest.json`, { fetch: bad.fetch, timeMode: "loop" as "clamp" }),
     ).rejects.toThrow(DeveloperError);
+    await expect(TyphoonField.fromUrl(`${BASE}manifest.json`, { fetch: bad.fetch, tileTimeoutMs: 0 })).rejects.toThrow(
+      "options.tileTimeoutMs must be a number > 0, got 0",
+    );
+  });
+
+  test("a lost WebGL context is reported once, as kind 'context-lost', naming the primitive", async () => {
+    const field = await TyphoonField.fromUrl(`${BASE}manifest.json`, { fetch: makeFetch().fetch });
+    const reports: unknown[] = [];
+    field.errorEvent.addEventListener((error) => reports.push(error));
+    field.reportContextLost("TyphoonVolumePrimitive");
+    field.reportContextLost("WindParticlePrimitive");
+    expect(reports).toHaveLength(1);
+    expect(reports[0]).toMatchObject({ kind: "context-lost", primitive: "TyphoonVolumePrimitive" });
+    expect((reports[0] as { message: string }).message).toMatch(/WebGL context was lost.*Reload the page/);
+    field.destroy();
   });
 
   test("loadVolume assembles a level from its tiles, each fetched once", async () => {
