@@ -71,6 +71,11 @@ export class TileStore {
     });
   }
 
+  /** Bytes of decoded tiles held in the cache now. */
+  get cacheBytes(): number {
+    return this.cache.bytes;
+  }
+
   /** Web Workers decoding this store's tiles (0: every tile on the calling thread). */
   get decodeWorkerCount(): number {
     return this.decoder.workerCount;

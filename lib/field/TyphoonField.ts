@@ -268,6 +268,11 @@ export class TyphoonField {
     return result;
   }
 
+  /** Bytes held now: `gpu` in 3D textures, `cpu` in decoded tiles (bounded by the two memory budgets, see docs/field.md). */
+  get residentBytes(): { gpu: number; cpu: number } {
+    return { gpu: this.textures.bytes, cpu: this.tiles.cacheBytes };
+  }
+
   /** Web Workers decoding tiles off the main thread (0 where the page cannot start them, or with `decodeWorkers: 0`). */
   get decodeWorkerCount(): number {
     return this.tiles.decodeWorkerCount;

@@ -27,6 +27,8 @@ export const CHROMIUM_FLAGS = [
   "--disable-sync",
   "--no-first-run",
   "--disable-gpu-driver-bug-workarounds",
+  // performance.memory in exact bytes, not coarse buckets (the soak test reads the JS heap).
+  "--enable-precise-memory-info",
 ];
 
 /**
