@@ -1,35 +1,49 @@
-// The full demo: the synthetic Super Typhoon Hato (2017) as a ray-cast volume of
-// wind speed and GPU particles of wind direction, driven by Cesium's clock
-// (the Animation and Timeline widgets play it through the landfall near Zhuhai).
+// The full demo: the synthetic Super Typhoon Hato (2017) as a ray-cast volume of wind speed and GPU particles of
+// wind direction, fused, driven by Cesium's clock (the Animation and Timeline widgets play it through the landfall
+// near Zhuhai), with panels for every run-time option, legends, the value under the cursor, the frame time, and
+// the whole view in the URL's hash. `?tiles=URL` shows another tile set.
 /* global Cesium, CesiumTyphoon */
 import { createOfflineViewer, setView } from "./shared/offline-viewer.js";
 import { showMessage } from "./shared/message.js";
+import { bindControls } from "./panels/controls.js";
+import { volumeControls } from "./panels/volume-panel.js";
+import { particleControls } from "./panels/particle-panel.js";
+import { fusionControls } from "./panels/fusion-panel.js";
+import { showLegends } from "./panels/legends.js";
+import { showValueUnderCursor } from "./panels/cursor-readout.js";
+import { showFrameTime } from "./panels/frame-time.js";
+import { keepUrlUpdated, readUrlState, restoreView } from "./panels/url-state.js";
+
+// Below this width the panels start folded, so they do not cover the storm.
+const SMALL_SCREEN = "(max-width: 700px)";
 
 async function start() {
+  if (matchMedia(SMALL_SCREEN).matches) {
+    for (const id of ["legend-panel", "controls"]) document.getElementById(id).open = false;
+  }
   if (!CesiumTyphoon.isWebGL2Available()) {
     showMessage(CesiumTyphoon.WEBGL2_REQUIRED_MESSAGE);
     return;
   }
+  const saved = readUrlState();
   const viewer = createOfflineViewer("viewer");
   window.viewer = viewer;
   setView(viewer, { longitude: 114, latitude: 12.5, height: 1600000, pitch: -50 });
+  const tiles = new URLSearchParams(location.search).get("tiles") ?? "./data/tiles/manifest.json";
   let field;
   try {
-    field = await CesiumTyphoon.TyphoonField.fromUrl(new URL("./data/tiles/manifest.json", location.href).href);
+    field = await CesiumTyphoon.TyphoonField.fromUrl(new URL(tiles, location.href).href);
   } catch (error) {
-    showMessage(`The sample tiles failed to load (${error.message}). Run \`npm start\` to build them.`);
+    showMessage(`The wind tiles ${tiles} failed to load: ${error.message} (\`npm start\` builds the sample tiles.)`);
     return;
   }
   window.field = field;
   field.errorEvent.addEventListener((error) => showMessage(error.message));
   followTheStorm(viewer, field);
+  restoreView(viewer, saved);
 
   const volume = viewer.scene.primitives.add(
-    new CesiumTyphoon.TyphoonVolumePrimitive({
-      field,
-      variable: "speed",
-      valueRange: [0, 50],
-    }),
+    new CesiumTyphoon.TyphoonVolumePrimitive({ field, variable: "speed", valueRange: [0, 50] }),
   );
   // Same field, same scene: the two fuse through the scene's shared depth framebuffer with no extra code, and
   // share the default height exaggeration (CesiumTyphoon.DEFAULT_HEIGHT_EXAGGERATION), so the particles fly
@@ -37,34 +51,22 @@ async function start() {
   const particles = viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field }));
   window.volume = volume;
   window.particles = particles;
+  // The panels read the primitives through this object: a change of variable replaces the volume.
+  const layers = { volume, particles };
 
-  const units = field.variables.speed.units;
-  CesiumTyphoon.drawVolumeLegend(document.getElementById("volume-legend"), {
-    table: volume.transferFunctionTable,
-    valueRange: volume.valueRange,
-    units,
-  });
-  document.getElementById("particle-legend").append(CesiumTyphoon.createSpeedLegend(particles.options.colorRamp));
-  showValueUnderCursor(viewer, field, volume, units);
-  connectFusionPanel(volume);
-}
-
-/** The fusion toggle (volume.fusion) and λ (volume.fusionLambda), both changed at run time. */
-function connectFusionPanel(volume) {
-  const toggle = document.getElementById("fusion");
-  const lambda = document.getElementById("fusion-lambda");
-  const lambdaValue = document.getElementById("fusion-lambda-value");
-  toggle.checked = volume.fusion;
-  lambda.value = String(volume.fusionLambda);
-  const apply = () => {
-    volume.fusion = toggle.checked;
-    volume.fusionLambda = Number(lambda.value);
-    lambda.disabled = !toggle.checked;
-    lambdaValue.value = volume.fusionLambda.toFixed(2);
-  };
-  toggle.addEventListener("change", apply);
-  lambda.addEventListener("input", apply);
-  apply();
+  const redrawVolumeLegend = showLegends(layers);
+  const writeUrl = keepUrlUpdated(viewer, () => panel.values());
+  const panel = bindControls(
+    [...volumeControls(viewer, layers), ...particleControls(layers), ...fusionControls(layers)],
+    saved,
+    () => {
+      redrawVolumeLegend();
+      writeUrl();
+    },
+  );
+  redrawVolumeLegend();
+  showValueUnderCursor(viewer, layers, document.getElementById("readout"));
+  showFrameTime(viewer.scene, document.getElementById("frame-time"));
 }
 
 /** The clock spans the tile set's times and plays one simulated hour per second. */
@@ -77,21 +79,6 @@ function followTheStorm(viewer, field) {
   clock.multiplier = 3600;
   clock.shouldAnimate = true;
   viewer.timeline?.zoomTo(clock.startTime, clock.stopTime);
-}
-
-/** Longitude, latitude, height and wind speed under the cursor, from the volume's pick. */
-function showValueUnderCursor(viewer, field, volume, units) {
-  const readout = document.getElementById("readout");
-  const handler = new Cesium.ScreenSpaceEventHandler(viewer.scene.canvas);
-  handler.setInputAction(async (movement) => {
-    await field.prepareSample("speed", viewer.clock.currentTime);
-    const hit = volume.pick(movement.endPosition);
-    readout.textContent =
-      hit === undefined
-        ? "Move the cursor over the storm"
-        : `${hit.longitude.toFixed(2)}° E ${hit.latitude.toFixed(2)}° N, ${Math.round(hit.height)} m: ` +
-          `${hit.value.toFixed(1)} ${units} at ${Cesium.JulianDate.toIso8601(viewer.clock.currentTime, 0)}`;
-  }, Cesium.ScreenSpaceEventType.MOUSE_MOVE);
 }
 
 start();
