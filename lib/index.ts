@@ -27,6 +27,7 @@ export type {
   LevelMeta,
   Manifest,
   Provenance,
+  ProvenanceSource,
   Quantization,
   TilesMeta,
   VariableMeta,
@@ -52,6 +53,7 @@ export {
   marchRay,
   type MarchSettings,
   type RayAt,
+  type SampleVisitor,
   type ValueSource,
 } from "./volume/cpuRayCaster";
 export type { VolumeValues } from "./volume/cpuSampling";

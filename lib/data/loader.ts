@@ -5,6 +5,7 @@ export interface ResponseLike {
   readonly ok: boolean;
   readonly status: number;
   readonly statusText: string;
+  /** The body, read once. */
   arrayBuffer(): Promise<ArrayBuffer>;
 }
 

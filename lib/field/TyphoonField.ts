@@ -55,7 +55,10 @@ export class TyphoonField {
   readonly timesMs: Float64Array;
   /** Variables by name. */
   readonly variables: Readonly<Record<string, FieldVariable>>;
-  /** Raised once per tile that failed every retry; rendering goes on with the last good data. */
+  /**
+   * Raised once per tile that failed every retry (kind "tile"; rendering goes on with the last good data) and once
+   * when a primitive finds the WebGL context lost (kind "context-lost"; nothing is drawn after it).
+   */
   readonly errorEvent = new Event<(error: TyphoonFieldError) => void>();
   private contextLostReported = false;
   /** The validated manifest. */

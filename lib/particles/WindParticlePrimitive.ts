@@ -142,7 +142,7 @@ export class WindParticlePrimitive {
   /**
    * Called by Cesium each frame. Advances the simulation once per frame, in render passes only (not in pick
    * passes), and not at all while `show` is false; then queues the draw.
-   * @throws RuntimeError without WebGL2 or float render targets (EXT_color_buffer_float).
+   * @throws DeveloperError without WebGL2; RuntimeError without float render targets (EXT_color_buffer_float).
    */
   update(frameState: unknown): void {
     this.checkNotDestroyed("update");

@@ -39,6 +39,7 @@ export interface WindParticleOptions {
   readonly colorRamp?: readonly SpeedColorStop[];
   readonly opacity?: number;
   readonly requestRenderWhileAnimating?: boolean;
+  /** The wall clock the paused-clock steps are timed by, milliseconds (default `performance.now`; tests fix it). */
   readonly wallClockMs?: () => number;
   /** The shared depth framebuffer to fuse through; default: the one of the scene's context, which volumes join too. */
   readonly fusionGroup?: ParticleVolumeFusion;

@@ -47,10 +47,12 @@ const scratchMarch: MarchUniformInput = {
  * function, sections, Sobel edges and time blending between the field's steps.
  *
  * @example
+ * ```ts
  * const field = await TyphoonField.fromUrl("tiles/manifest.json");
  * viewer.scene.primitives.add(new TyphoonVolumePrimitive({ field, variable: "speed" }));
+ * ```
  *
- * Every option's default and units: {@link VOLUME_DEFAULTS} and docs/volume.md. Setters take effect on the next
+ * @remarks Every option's default and units: {@link VOLUME_DEFAULTS} and docs/volume.md. Setters take effect on the next
  * frame; changing the interpolation, silhouette or log depth rebuilds the shader once.
  */
 export class TyphoonVolumePrimitive {

@@ -46,7 +46,7 @@ export interface ClipBounds {
 export interface EdgeOptions {
   /** Draw it. */
   readonly enabled: boolean;
-  /** Sobel magnitude (Eq. 7) of the image's opacity above which a pixel is an edge; 0–4 (4 is a hard 0→1 step). */
+  /** Sobel magnitude (Eq. 7) of the image's opacity above which a pixel is an edge, 0–8 (a hard 0→1 step across an axis gives 4). */
   readonly threshold: number;
   /** How far an edge pixel moves towards `color`, 0–1. */
   readonly strength: number;
