@@ -5,6 +5,7 @@
  */
 export { VERSION } from "./version";
 export { WEBGL2_REQUIRED_MESSAGE, assertWebGL2, isWebGL2Available } from "./cesium/webgl2";
+export { MINIMUM_CESIUM_VERSION } from "./cesium/private";
 export { TyphoonField } from "./field/TyphoonField";
 export type {
   FieldVariable,

@@ -8,7 +8,7 @@
  * them from this file: a Cesium upgrade that changes one of them touches this
  * file only.
  *
- * Checked against CesiumJS 1.145 (@cesium/engine 26.3).
+ * Checked against CesiumJS 1.145 (@cesium/engine 26.3); runs from CesiumJS 1.138 ({@link MINIMUM_CESIUM_VERSION}).
  */
 import * as Cesium from "cesium";
 
@@ -167,6 +167,8 @@ interface PrivateCesium {
     flipY?: boolean;
     source?: { width: number; height: number; arrayBufferView: ArrayBufferView };
   }) => Texture;
+  /** The release (`cesium` exports it; `@cesium/engine` sets globalThis.CESIUM_VERSION instead). */
+  readonly VERSION?: string;
   Texture3D: new (options: {
     context: Context;
     width: number;
@@ -249,6 +251,26 @@ export const ShaderProgram = privateCesium.ShaderProgram;
 export const ShaderSource = privateCesium.ShaderSource;
 export const Texture = privateCesium.Texture;
 export const Texture3D = privateCesium.Texture3D;
+
+/**
+ * The oldest CesiumJS the library runs on, measured by the consumer test (test/render/package/): 1.137 and older
+ * lack ContextLimits.maximum3DTextureSize and Texture3D#copyFrom, which the field's textures need.
+ */
+export const MINIMUM_CESIUM_VERSION = "1.138";
+
+/** Throws a RuntimeError naming `who` when the page's Cesium is older than {@link MINIMUM_CESIUM_VERSION}. */
+export function assertSupportedCesium(who: string): void {
+  const limits = privateCesium.ContextLimits as { readonly maximum3DTextureSize?: number };
+  const version = privateCesium.VERSION ?? (globalThis as { CESIUM_VERSION?: string }).CESIUM_VERSION ?? "(unknown)";
+  if (
+    limits.maximum3DTextureSize === undefined ||
+    typeof (Texture3D.prototype as Partial<Texture3D>).copyFrom !== "function"
+  ) {
+    throw new Cesium.RuntimeError(
+      `${who}: cesium-typhoon needs CesiumJS ${MINIMUM_CESIUM_VERSION} or newer; this page has CesiumJS ${version}.`,
+    );
+  }
+}
 export const Framebuffer = privateCesium.Framebuffer;
 export const RenderState = privateCesium.RenderState;
 export const Sampler = privateCesium.Sampler;

@@ -1,7 +1,7 @@
 import decodeWorkerSource from "worker-source:../data/decodeWorker";
 import { TileDecoder } from "../data/tileDecoder";
 import { DeveloperError, Event, RuntimeError } from "cesium";
-import { ContextLimits, type Context } from "../cesium/private";
+import { assertSupportedCesium, ContextLimits, type Context } from "../cesium/private";
 import { assertWebGL2 } from "../cesium/webgl2";
 import { DataUsageError, TileDataError } from "../data/errors";
 import type { FetchLike } from "../data/loader";
@@ -246,6 +246,7 @@ export class TyphoonField {
     const v = this.indexOf(variable, "getVolumeTextures");
     const context = frameState.context;
     assertWebGL2(context, "TyphoonField.getVolumeTextures");
+    assertSupportedCesium("TyphoonField.getVolumeTextures");
     const timeMs = toTimeMs(time, "getVolumeTextures: time");
     if (!bracketTimeInto(this.timesMs, timeMs, this.options.timeMode, scratchBracket)) return undefined;
     const format = (this.formats[v] ??= chooseTextureFormat(

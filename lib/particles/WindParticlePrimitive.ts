@@ -1,5 +1,6 @@
 import { DeveloperError, RuntimeError } from "cesium";
 import {
+  assertSupportedCesium,
   createOncePerFrameCommand,
   isContextLost,
   readFloatTexture,
@@ -176,6 +177,7 @@ export class WindParticlePrimitive {
 
   private checkContext(context: Context): void {
     assertWebGL2(context, "WindParticlePrimitive");
+    assertSupportedCesium("WindParticlePrimitive");
     if (!context.colorBufferFloat) throw new RuntimeError(COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE);
     if (this.context !== undefined) this.releaseGpu();
     this.context = context;

@@ -1,5 +1,5 @@
 import { BoundingSphere, DeveloperError, Intersect, JulianDate, SceneMode, type Camera, type Cartesian2 } from "cesium";
-import { isContextLost, type FrameState } from "../cesium/private";
+import { assertSupportedCesium, isContextLost, type FrameState } from "../cesium/private";
 import { assertWebGL2 } from "../cesium/webgl2";
 import { TyphoonField } from "../field/TyphoonField";
 import type { MarchSettings } from "./cpuRayCaster";
@@ -316,6 +316,7 @@ export class TyphoonVolumePrimitive {
   update(frameState: FrameState): void {
     if (!this.show || !frameState.passes.render || frameState.mode !== SceneMode.SCENE3D) return;
     assertWebGL2(frameState.context, "TyphoonVolumePrimitive");
+    assertSupportedCesium("TyphoonVolumePrimitive");
     if (isContextLost(frameState.context)) {
       this.field.reportContextLost("TyphoonVolumePrimitive");
       return;
