@@ -7,9 +7,14 @@
  * @returns {() => void} redraws the volume's legend from `layers.volume`
  */
 export function showLegends(layers) {
-  document
-    .getElementById("particle-legend")
-    .append(CesiumTyphoon.createSpeedLegend(layers.particles.options.colorRamp, { widthPx: 220, heightPx: 30 }));
+  document.getElementById("particle-legend").append(
+    CesiumTyphoon.createSpeedLegend(layers.particles.options.colorRamp, {
+      widthPx: 220,
+      heightPx: 30,
+      // The data's own units, as the volume's legend and the readout print them.
+      units: layers.particles.field.variables.u.units,
+    }),
+  );
   const canvas = document.getElementById("volume-legend");
   const label = document.getElementById("volume-legend-label");
   return () => {

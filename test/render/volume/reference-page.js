@@ -3,45 +3,9 @@
 // view with the CPU reference ray caster (float64, same geometry, transfer
 // function and compositing) and returns per-mode error statistics.
 /* global Cesium, CesiumTyphoon */
-import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
+import { setView } from "/examples/shared/offline-viewer.js";
+import { bareViewer, readCanvas } from "/test/render/harness/bare-scene.js";
 import { waitForVolume } from "/test/render/volume/setup.js";
-
-function bareViewer(width, height) {
-  const container = document.getElementById("viewer");
-  container.style.width = `${width}px`;
-  container.style.height = `${height}px`;
-  const viewer = createOfflineViewer(container, {
-    useDefaultRenderLoop: false,
-    animation: false,
-    timeline: false,
-    msaaSamples: 1,
-    contextOptions: { webgl: { preserveDrawingBuffer: true } },
-  });
-  const scene = viewer.scene;
-  scene.globe.show = false;
-  scene.skyBox.show = false;
-  scene.skyAtmosphere.show = false;
-  scene.sun.show = false;
-  scene.moon.show = false;
-  scene.fog.enabled = false;
-  scene.backgroundColor = Cesium.Color.BLACK;
-  scene.postProcessStages.fxaa.enabled = false;
-  return viewer;
-}
-
-/** The canvas as RGBA rows from the top. */
-function readCanvas(viewer) {
-  const gl = viewer.scene.context._gl;
-  const width = gl.drawingBufferWidth;
-  const height = gl.drawingBufferHeight;
-  const bottomUp = new Uint8Array(width * height * 4);
-  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
-  const image = new Uint8Array(width * height * 4);
-  for (let y = 0; y < height; y++) {
-    image.set(bottomUp.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
-  }
-  return image;
-}
 
 /** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
 function compare(gpu, cpu) {
