@@ -1,0 +1,205 @@
+// @ts-check
+// npm run bench:particles [-- --quick]: the particles' cost and accuracy in one browser session.
+// Accuracy: each integrator × time step on solid-body rotation (exact solution: after one 48-hour turn every
+// particle is back where it started), the GPU's own positions read back; the error is the distance from the start.
+// Cost: frame time against particle count per integrator on the sample typhoon with the shortest trail (2, so the
+// simulation's share shows), and the cost of trail length and smoothing at 4,096 particles. Writes docs/bench/particles.json, particles-accuracy.svg, particles-count.svg and
+// particles.md.
+import { mkdirSync, writeFileSync } from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { ensureSample } from "../../examples/sample.js";
+import { startServer } from "../../examples/server.js";
+import { launchBrowser, openPage } from "../render/harness/browser.js";
+import { openTrackingSession, writeFlows } from "../render/particles/tracking-session.js";
+import { FLOWS } from "../render/particles/flows.js";
+import { scatterChart } from "./chart.js";
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
+const OUT = path.join(ROOT, "docs/bench");
+const quick = process.argv.includes("--quick");
+const INTEGRATORS = ["euler", "rk2", "rk4"];
+const TURN_S = 48 * 3600;
+const STEPS_S = quick ? [1800, 3600] : [900, 1800, 3600, 7200];
+// Software rendering draws about 70,000 trail segments a second, so 1M particles (16M segments a frame) is out of
+// reach here; the count series stops at 262,144 and the growth is read from its slope.
+const COUNTS = quick ? [1024, 16384] : [1024, 4096, 16384, 65536, 262144];
+
+/** Error after one turn, km: median and 95th percentile over the particles 1° to 6° from the centre. */
+async function accuracy() {
+  await writeFlows(["rotation"]);
+  const session = await openTrackingSession();
+  const { center } = FLOWS.rotation;
+  const cosLat = Math.cos((center[1] * Math.PI) / 180);
+  const kmPerDeg = 111.195;
+  const rows = [];
+  try {
+    for (const integrator of INTEGRATORS) {
+      for (const dtS of STEPS_S) {
+        const steps = TURN_S / dtS;
+        const result = await session.track({ flow: "rotation", integrator, count: 256, seed: 11, dtS, steps });
+        if (result.error || result.problems.length > 0 || result.glError !== 0) {
+          throw new Error(`bench:particles: ${integrator} dt ${dtS}: ${result.error ?? result.problems.join("; ")}`);
+        }
+        const errors = [];
+        for (let i = 0; i < result.before.position.length / 4; i++) {
+          const start = [result.before.position[4 * i], result.before.position[4 * i + 1]];
+          const end = [result.after.position[4 * i], result.after.position[4 * i + 1]];
+          const radius = Math.hypot((start[0] - center[0]) * cosLat, start[1] - center[1]);
+          const alive = result.after.state[4 * i + 3] === 1;
+          if (radius < 1 || radius > 6 || !alive) continue;
+          errors.push(kmPerDeg * Math.hypot((end[0] - start[0]) * cosLat, end[1] - start[1]));
+        }
+        errors.sort((a, b) => a - b);
+        rows.push({
+          integrator,
+          dtS,
+          steps,
+          particles: errors.length,
+          medianKm: errors[Math.floor(errors.length / 2)],
+          p95Km: errors[Math.floor(errors.length * 0.95)],
+        });
+        console.log(`bench:particles: ${integrator} dt ${dtS} s: median error ${rows.at(-1)?.medianKm.toFixed(2)} km`);
+      }
+    }
+  } finally {
+    await session.close();
+  }
+  return rows;
+}
+
+/** Frame cost of each configuration on the sample typhoon. */
+async function costs() {
+  await ensureSample();
+  const server = await startServer();
+  const chromium = await launchBrowser();
+  const configs = [
+    ...COUNTS.flatMap((particleCount) =>
+      INTEGRATORS.map((integrator) => ({ particleCount, integrator, trailLength: 2, smoothTrails: false })),
+    ),
+    ...[4, 8, 16, 32].flatMap((trailLength) =>
+      [false, true].map((smoothTrails) => ({ particleCount: 4096, integrator: "rk2", trailLength, smoothTrails })),
+    ),
+  ];
+  try {
+    const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+      width: 320,
+      height: 240,
+    });
+    await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
+    const result = await page.evaluate(
+      async (pageModule, spec) => (await import(pageModule)).runParticleCosts(spec),
+      "/test/bench/particles-page.js",
+      /** @type {any} */ ({
+        manifest: `${server.url}/examples/data/tiles/manifest.json`,
+        width: 320,
+        height: 240,
+        time: "2017-08-22T12:00:00Z",
+        camera: { longitude: 114.5, latitude: 19, height: 3_500_000, pitch: -90 },
+        configs,
+        repeats: quick ? 3 : 5,
+      }),
+    );
+    await page.close();
+    if (problems.length > 0) throw new Error(`bench:particles: the page reported ${problems.join("; ")}`);
+    return result;
+  } finally {
+    await chromium.close();
+    await server.close();
+  }
+}
+
+const started = performance.now();
+const accuracyRows = await accuracy();
+const cost = await costs();
+const report = {
+  date: new Date().toISOString(),
+  machine: `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, Node ${process.version}`,
+  timer: cost.timer,
+  seconds: (performance.now() - started) / 1000,
+  accuracy: { flow: "solid-body rotation, one 48-hour turn, 1°–6° from the centre", rows: accuracyRows },
+  cost: { resolution: "320×240", empty: cost.empty, rows: cost.results },
+};
+mkdirSync(OUT, { recursive: true });
+writeFileSync(path.join(OUT, "particles.json"), `${JSON.stringify(report, null, 1)}\n`);
+
+/** @param {any} r */
+const ms = (r) => r.gpuMs ?? r.wallMs;
+const perStepMs = Object.fromEntries(
+  INTEGRATORS.map((integrator) => {
+    const row = cost.results.find(
+      (/** @type {any} */ r) =>
+        r.config.integrator === integrator && r.config.particleCount === 16384 && r.config.trailLength === 2,
+    );
+    return [integrator, row ? ms(row) : NaN];
+  }),
+);
+writeFileSync(
+  path.join(OUT, "particles-accuracy.svg"),
+  scatterChart({
+    title: "Particles: error after one turn of solid-body rotation against cost",
+    xLabel: "cost of one 48-hour turn: steps × frame cost of 16,384 particles (trail 2), ms",
+    yLabel: "median position error, km",
+    series: INTEGRATORS.map((integrator) => ({
+      name: integrator,
+      line: true,
+      points: accuracyRows
+        .filter((r) => r.integrator === integrator)
+        .map((r) => ({ x: r.steps * perStepMs[integrator], y: r.medianKm, label: `${integrator} dt ${r.dtS} s` }))
+        .sort((a, b) => a.x - b.x),
+    })),
+    logX: true,
+    logY: true,
+    pareto: true,
+  }),
+);
+writeFileSync(
+  path.join(OUT, "particles-count.svg"),
+  scatterChart({
+    title: "Particles: frame cost against count (320×240, trail 2)",
+    xLabel: "particles",
+    yLabel: "cost per frame, ms",
+    series: INTEGRATORS.map((integrator) => ({
+      name: integrator,
+      line: true,
+      points: cost.results
+        .filter((/** @type {any} */ r) => r.config.integrator === integrator && r.config.trailLength === 2)
+        .map((/** @type {any} */ r) => ({ x: r.config.particleCount, y: ms(r) })),
+    })),
+    logX: true,
+    logY: true,
+  }),
+);
+const lines = [
+  "# Particles: cost and accuracy",
+  "",
+  `Measured by \`npm run bench:particles\` on ${report.date.slice(0, 10)}: ${report.machine}, timer: ${report.timer}.`,
+  "",
+  "## Accuracy: solid-body rotation, one turn",
+  "",
+  "![accuracy](particles-accuracy.svg)",
+  "",
+  "| integrator | step s | steps | particles | median error km | 95th percentile km |",
+  "| --- | --- | --- | --- | --- | --- |",
+  ...accuracyRows.map(
+    (r) =>
+      `| ${r.integrator} | ${r.dtS} | ${r.steps} | ${r.particles} | ${r.medianKm.toFixed(2)} | ${r.p95Km.toFixed(2)} |`,
+  ),
+  "",
+  "## Cost against count",
+  "",
+  "![count](particles-count.svg)",
+  "",
+  "| particles | integrator | trail | smooth | cost ms |",
+  "| --- | --- | --- | --- | --- |",
+  ...cost.results.map(
+    (/** @type {any} */ r) =>
+      `| ${r.config.particleCount} | ${r.config.integrator} | ${r.config.trailLength} | ${r.config.smoothTrails ? "yes" : "no"} | ${ms(r).toFixed(2)} |`,
+  ),
+  "",
+];
+writeFileSync(path.join(OUT, "particles.md"), `${lines.join("\n")}\n`);
+console.log(
+  `bench:particles: wrote docs/bench/particles.json, particles.md and two charts in ${report.seconds.toFixed(0)} s`,
+);
