@@ -15,6 +15,7 @@ import { launchBrowser, openPage } from "../render/harness/browser.js";
 import { openTrackingSession, writeFlows } from "../render/particles/tracking-session.js";
 import { FLOWS } from "../render/particles/flows.js";
 import { scatterChart } from "./chart.js";
+import { writeMarkdown } from "./markdown.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const OUT = path.join(ROOT, "docs/bench");
@@ -199,7 +200,7 @@ const lines = [
   ),
   "",
 ];
-writeFileSync(path.join(OUT, "particles.md"), `${lines.join("\n")}\n`);
+await writeMarkdown(path.join(OUT, "particles.md"), lines);
 console.log(
   `bench:particles: wrote docs/bench/particles.json, particles.md and two charts in ${report.seconds.toFixed(0)} s`,
 );

@@ -11,6 +11,7 @@ import { ensureSample } from "../../examples/sample.js";
 import { startServer } from "../../examples/server.js";
 import { launchBrowser, openPage } from "../render/harness/browser.js";
 import { paretoFront, scatterChart } from "./chart.js";
+import { writeMarkdown } from "./markdown.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const OUT = path.join(ROOT, "docs/bench");
@@ -160,7 +161,7 @@ for (const [name, view] of Object.entries(views)) {
     "",
   );
 }
-writeFileSync(path.join(OUT, "volume.md"), `${lines.join("\n")}\n`);
+await writeMarkdown(path.join(OUT, "volume.md"), lines);
 console.log(
   `bench:volume: wrote docs/bench/volume.json, volume.md and ${VIEWS.length} charts in ${report.seconds.toFixed(0)} s`,
 );
