@@ -18,7 +18,15 @@ const sampleEvery = argument("--sample-every", 250);
 const changeEvery = argument("--change-every", 250);
 const remakeEvery = argument("--remake-every", 1000);
 const started = performance.now();
-const result = await runSoakSession({ frames, sampleEvery, changeEvery, remakeEvery });
+const result = await runSoakSession({
+  frames,
+  sampleEvery,
+  changeEvery,
+  remakeEvery,
+  onProgress: (done) => {
+    if (done % 1000 === 0) console.log(`soak: ${done} frames, ${((performance.now() - started) / 1000).toFixed(0)} s`);
+  },
+});
 const violations = soakViolations(result);
 const report = {
   date: new Date().toISOString(),

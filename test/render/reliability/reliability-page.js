@@ -310,12 +310,12 @@ export async function runTimeEdges({ manifestUrl }) {
 }
 
 /**
- * The sample scene animating for `frames` frames while the clock is scrubbed back and forth and jumps, options
+ * Sets up `window.soak`: the sample scene animating, `soak.run(frames)` at a time, while the clock is scrubbed back and forth and jumps, options
  * change every `changeEvery` frames and both primitives are destroyed and made again every `remakeEvery`. Samples
  * the JS heap, the live WebGL objects and the field's resident bytes every `sampleEvery` frames. The canvas is
  * small and rays are short (48 samples): the soak is about resources over time, not about the picture.
  */
-export async function runSoak({ manifestUrl, frames, sampleEvery, changeEvery, remakeEvery }) {
+export async function startSoak({ manifestUrl, sampleEvery, changeEvery, remakeEvery }) {
   const { viewer, trouble } = makeViewer(64, 48);
   // The soak is about the library's resources: the globe's imagery would only add its own cost and churn.
   viewer.scene.globe.show = false;
@@ -374,48 +374,59 @@ export async function runSoak({ manifestUrl, frames, sampleEvery, changeEvery, r
   const spanS = Cesium.JulianDate.secondsDifference(at(field.times[field.times.length - 1]), start);
   let layers = make(field);
   const samples = [];
-  const t0 = performance.now();
-  for (let frame = 0; frame < frames; frame++) {
-    // Scrubbed back and forth over the whole range, with a jump every 97 frames.
-    const phase = frame % 97 === 0 ? (frame * 0.618) % 1 : 0.5 + 0.5 * Math.sin(frame / 150);
-    viewer.clock.currentTime = Cesium.JulianDate.addSeconds(
-      start,
-      phase * spanS * 1.2 - 0.1 * spanS,
-      new Cesium.JulianDate(),
-    );
-    wallMs += 1000 / 30;
-    if (frame % changeEvery === Math.floor(changeEvery / 2)) change(layers, Math.floor(frame / changeEvery));
-    if (frame % remakeEvery === remakeEvery - 1) {
-      viewer.scene.primitives.remove(layers.volume);
-      viewer.scene.primitives.remove(layers.particles);
-      layers = make(field);
+  let frame = 0;
+  let renderMs = 0;
+  /** Runs the next `count` frames (the Node side calls it in chunks, each well within the protocol's timeout). */
+  const run = async (count) => {
+    const t0 = performance.now();
+    for (const end = frame + count; frame < end; frame++) {
+      // Scrubbed back and forth over the whole range, with a jump every 97 frames.
+      const phase = frame % 97 === 0 ? (frame * 0.618) % 1 : 0.5 + 0.5 * Math.sin(frame / 150);
+      viewer.clock.currentTime = Cesium.JulianDate.addSeconds(
+        start,
+        phase * spanS * 1.2 - 0.1 * spanS,
+        new Cesium.JulianDate(),
+      );
+      wallMs += 1000 / 30;
+      if (frame % changeEvery === Math.floor(changeEvery / 2)) change(layers, Math.floor(frame / changeEvery));
+      if (frame % remakeEvery === remakeEvery - 1) {
+        viewer.scene.primitives.remove(layers.volume);
+        viewer.scene.primitives.remove(layers.particles);
+        layers = make(field);
+      }
+      viewer.render();
+      // Wait for the GPU every 10 frames (a one-pixel read), so that the frame time is the GPU's and no backlog
+      // of queued frames builds up behind the page.
+      if (frame % 10 === 9) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      if (frame % sampleEvery === sampleEvery - 1) {
+        await nextFrame(0);
+        samples.push({
+          frame: frame + 1,
+          elapsedMs: renderMs + performance.now() - t0,
+          heapBytes: performance.memory?.usedJSHeapSize ?? null,
+          live: counter.live(),
+          field: field.residentBytes,
+        });
+      }
     }
-    viewer.render();
-    // Wait for the GPU every 10 frames (a one-pixel read), so that the frame time is the GPU's and no backlog
-    // of queued frames builds up behind the page.
-    if (frame % 10 === 9) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    if (frame % sampleEvery === sampleEvery - 1) {
-      await nextFrame(0);
-      samples.push({
-        frame: frame + 1,
-        elapsedMs: performance.now() - t0,
-        heapBytes: performance.memory?.usedJSHeapSize ?? null,
-        live: counter.live(),
-        field: field.residentBytes,
-      });
-    }
-  }
-  const msPerFrame = (performance.now() - t0) / frames;
-  tearDown(layers, field);
-  const result = {
-    frames,
-    msPerFrame,
-    samples,
-    liveBefore,
-    liveAfter: counter.live(),
-    trouble,
-    glError: gl.getError(),
+    renderMs += performance.now() - t0;
+    return frame;
   };
-  viewer.destroy();
-  return result;
+  /** Tears down, checks what is left, and returns the run's figures. */
+  const finish = () => {
+    const msPerFrame = renderMs / frame;
+    tearDown(layers, field);
+    const result = {
+      frames: frame,
+      msPerFrame,
+      samples,
+      liveBefore,
+      liveAfter: counter.live(),
+      trouble,
+      glError: gl.getError(),
+    };
+    viewer.destroy();
+    return result;
+  };
+  window.soak = { run, finish };
 }

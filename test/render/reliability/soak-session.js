@@ -8,8 +8,15 @@ import { makeSampleTiles } from "../volume/tiles.js";
 const KINDS = ["Texture", "Framebuffer", "Buffer", "VertexArray", "Renderbuffer", "Program"];
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-/** @param {{ frames: number, sampleEvery: number, changeEvery: number, remakeEvery: number }} spec */
+/** Frames per page call. */
+const CHUNK_FRAMES = 200;
+
+/**
+ * @param {{ frames: number, sampleEvery: number, changeEvery: number, remakeEvery: number,
+ *   onProgress?: (frames: number) => void }} spec
+ */
 export async function runSoakSession(spec) {
+  const { onProgress, ...pageSpec } = spec;
   const manifestUrl = await makeSampleTiles("fine", { resolution: "0.5" });
   const server = await startServer();
   const chromium = await launchBrowser();
@@ -20,10 +27,17 @@ export async function runSoakSession(spec) {
     });
     try {
       await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
-      const result = await page.evaluate(
-        async (s) => (await import("/test/render/reliability/reliability-page.js")).runSoak(s),
-        { ...spec, manifestUrl },
+      await page.evaluate(
+        async (s) => (await import("/test/render/reliability/reliability-page.js")).startSoak(s),
+        /** @type {any} */ ({ ...pageSpec, manifestUrl }),
       );
+      // In chunks: one evaluate call for thousands of frames would outlast the DevTools protocol's timeout.
+      for (let done = 0; done < spec.frames;) {
+        const chunk = Math.min(CHUNK_FRAMES, spec.frames - done);
+        done = await page.evaluate((n) => /** @type {any} */ (window).soak.run(n), chunk);
+        onProgress?.(done);
+      }
+      const result = await page.evaluate(() => /** @type {any} */ (window).soak.finish());
       return { ...result, problems: [...problems], summary: summarize(result.samples) };
     } finally {
       await page.close();
