@@ -8,10 +8,7 @@ import { fileURLToPath } from "node:url";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const quick = process.argv.includes("--quick") ? ["--quick"] : [];
-const BENCHES = [
-  ["volume.js", ...quick],
-  ["particles.js", ...quick],
-];
+const BENCHES = [["volume.js", ...quick], ["particles.js", ...quick], ["precision.js"]];
 const started = performance.now();
 for (const [script, ...args] of BENCHES) {
   console.log(`bench: ${script} ${args.join(" ")}`);
