@@ -68,9 +68,9 @@ export async function packRepository() {
 /**
  * The example app with the tarball and one Cesium version as its dependencies (no overrides: npm resolves
  * @cesium/engine as it would for a user), the test's pages beside it, installed from npm's cache where it can.
- * @param {{ cesium: string, tarball: string }} options
+ * @param {{ cesium: string, tarball: string, npmFlags?: string[] }} options `npmFlags`: more flags for `npm install`
  */
-export async function createConsumerApp({ cesium, tarball }) {
+export async function createConsumerApp({ cesium, tarball, npmFlags = [] }) {
   const dir = path.join(CONSUMER_WORK, `app-cesium-${cesium}`);
   // A fresh tree each run: what a first install gets, with no lock file or package left from an older tarball.
   rmSync(dir, { recursive: true, force: true, maxRetries: 5 });
@@ -90,7 +90,7 @@ export async function createConsumerApp({ cesium, tarball }) {
   cpSync(path.join(HERE, "umd-entry.js"), path.join(dir, "umd/umd-entry.js"));
   cpSync(path.join(HERE, "still-runner.js"), path.join(dir, "umd/still-runner.js"));
 
-  const install = await npm(["install", "--no-audit", "--no-fund", "--prefer-offline"], dir);
+  const install = await npm(["install", "--no-audit", "--no-fund", "--prefer-offline", ...npmFlags], dir);
   const versionOf = (/** @type {string} */ name) =>
     JSON.parse(readFileSync(path.join(dir, "node_modules", name, "package.json"), "utf8")).version;
   return {

@@ -290,4 +290,31 @@ describe.each(CESIUM_VERSIONS)("a consumer app with cesium %s", (cesium) => {
   });
 });
 
+/** The newest release below the supported range: its script build lacks what the field's textures need. */
+const TOO_OLD = "1.137.0";
+
+describe(`a consumer app with cesium ${TOO_OLD}, older than the supported range`, () => {
+  test("npm refuses the install, naming the peer range", async () => {
+    const failure = await createConsumerApp({ cesium: TOO_OLD, tarball: pack.tarball }).then(
+      () => undefined,
+      (error) => String(error?.message ?? error),
+    );
+    expect(failure).toMatch(/ERESOLVE/);
+    expect(failure).toContain(PKG.peerDependencies.cesium);
+  });
+
+  test("forced past it (--legacy-peer-deps), the script-tag page says which CesiumJS it needs and found", async () => {
+    const app = await createConsumerApp({ cesium: TOO_OLD, tarball: pack.tarball, npmFlags: ["--legacy-peer-deps"] });
+    await buildConsumerApp(app.dir);
+    const server = await startServer({ root: app.dir });
+    try {
+      const render = await renderPage(`${server.url}/umd/`).catch((error) => ({ error }));
+      const text = "error" in render ? String(render.error?.message ?? render.error) : render.problems.join("\n");
+      expect(text).toMatch(/needs CesiumJS 1\.138 or newer; this page has CesiumJS 1\.137\.0/);
+    } finally {
+      await server.close();
+    }
+  });
+});
+
 if (UPDATE_GOLDEN) console.log("package test: writing consumer-fused/expected.png from the bundled page");
