@@ -11,7 +11,8 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { ensureSample } from "../../examples/sample.js";
 import { startServer } from "../../examples/server.js";
-import { launchBrowser, openPage } from "../render/harness/browser.js";
+import { launchBrowser } from "../render/harness/browser.js";
+import { runInBenchPage } from "./bench-page.js";
 import { openTrackingSession, writeFlows } from "../render/particles/tracking-session.js";
 import { FLOWS } from "../render/particles/flows.js";
 import { scatterChart } from "./chart.js";
@@ -84,15 +85,15 @@ async function costs() {
     ),
   ];
   try {
-    const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+    const result = await runInBenchPage({
+      browser: chromium.browser,
+      serverUrl: server.url,
       width: 320,
       height: 240,
-    });
-    await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
-    const result = await page.evaluate(
-      async (pageModule, spec) => (await import(pageModule)).runParticleCosts(spec),
-      "/test/bench/particles-page.js",
-      /** @type {any} */ ({
+      label: "bench:particles",
+      pageModule: "/test/bench/particles-page.js",
+      exportName: "runParticleCosts",
+      spec: {
         manifest: `${server.url}/examples/data/tiles/manifest.json`,
         width: 320,
         height: 240,
@@ -100,10 +101,8 @@ async function costs() {
         camera: { longitude: 114.5, latitude: 19, height: 3_500_000, pitch: -90 },
         configs,
         repeats: quick ? 3 : 5,
-      }),
-    );
-    await page.close();
-    if (problems.length > 0) throw new Error(`bench:particles: the page reported ${problems.join("; ")}`);
+      },
+    });
     return result;
   } finally {
     await chromium.close();

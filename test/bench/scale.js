@@ -8,7 +8,8 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { ensureSample } from "../../examples/sample.js";
 import { startServer } from "../../examples/server.js";
-import { launchBrowser, openPage } from "../render/harness/browser.js";
+import { launchBrowser } from "../render/harness/browser.js";
+import { runInBenchPage } from "./bench-page.js";
 import { makeSampleTiles } from "../render/volume/tiles.js";
 import { writeMarkdown } from "./markdown.js";
 
@@ -32,25 +33,23 @@ const rows = [];
 try {
   for (const set of sets) {
     for (const view of VIEWS) {
-      const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+      const result = await runInBenchPage({
+        browser: chromium.browser,
+        serverUrl: server.url,
         width: 160,
         height: 120,
-      });
-      await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
-      const result = await page.evaluate(
-        async (pageModule, spec) => (await import(pageModule)).runScaleView(spec),
-        "/test/bench/scale-page.js",
-        /** @type {any} */ ({
+        label: "bench:scale",
+        pageModule: "/test/bench/scale-page.js",
+        exportName: "runScaleView",
+        spec: {
           manifest: `${server.url}${set.manifest}`,
           width: 160,
           height: 120,
           time: "2017-08-23T00:00:00Z",
           camera: view.camera,
           repeats: 3,
-        }),
-      );
-      await page.close();
-      if (problems.length > 0) throw new Error(`bench:scale: the page reported ${problems.join("; ")}`);
+        },
+      });
       rows.push({ set: set.name, view: view.name, ...result });
       console.log(`bench:scale: ${set.name}, ${view.name}: ${JSON.stringify(result)}`);
     }

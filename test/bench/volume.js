@@ -9,7 +9,8 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { ensureSample } from "../../examples/sample.js";
 import { startServer } from "../../examples/server.js";
-import { launchBrowser, openPage } from "../render/harness/browser.js";
+import { launchBrowser } from "../render/harness/browser.js";
+import { runInBenchPage } from "./bench-page.js";
 import { paretoFront, scatterChart } from "./chart.js";
 import { writeMarkdown } from "./markdown.js";
 
@@ -64,15 +65,15 @@ const started = performance.now();
 const views = {};
 try {
   for (const view of VIEWS) {
-    const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+    const result = await runInBenchPage({
+      browser: chromium.browser,
+      serverUrl: server.url,
       width: WIDTH,
       height: HEIGHT,
-    });
-    await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
-    const result = await page.evaluate(
-      async (pageModule, spec) => (await import(pageModule)).runVolumeView(spec),
-      "/test/bench/volume-page.js",
-      /** @type {any} */ ({
+      label: "bench:volume",
+      pageModule: "/test/bench/volume-page.js",
+      exportName: "runVolumeView",
+      spec: {
         manifest: `${server.url}/examples/data/tiles/manifest.json`,
         width: WIDTH,
         height: HEIGHT,
@@ -82,10 +83,8 @@ try {
         configs: configurations(),
         repeats: 3,
         eyewallMps: 30,
-      }),
-    );
-    await page.close();
-    if (problems.length > 0) throw new Error(`bench:volume: the page reported ${problems.join("; ")}`);
+      },
+    });
     views[view.name] = { camera: view.camera, ...result };
     console.log(`bench:volume: ${view.name}: ${result.results.length} configurations`);
   }
