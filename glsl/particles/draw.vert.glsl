@@ -1,10 +1,12 @@
-// Draw pass, vertex stage (Fig. 12): every instance is one screen-facing quad of one particle: its head (an
+// Draw pass, vertex stage (Fig. 12): every six vertices are one screen-facing quad of one particle: its head (an
 // oriented rectangle along the motion, Fig. 12(1)) or one piece of its trail through the points stored in the
 // trail ring buffer (Fig. 12(2)), fading with the age of the points (Fig. 12(3)) and coloured by speed
 // (Fig. 12(4)). Widths are in pixels: corners are offset in window space, after projection.
 // Needs defined before it: TRAIL_LENGTH (stored points), SUBDIVISIONS (quads per trail segment: 1, or more
 // with SMOOTH_TRAILS, which follows piecewise quadratic Bezier curves through the points, Eq. 11).
-// Instances per particle: 1 + TRAIL_LENGTH * SUBDIVISIONS; a_corner = (end 0/1, side -1/+1).
+// One instance per particle, of 1 + TRAIL_LENGTH * SUBDIVISIONS quads: gl_VertexID / 6 names the quad, a_corner
+// = (end 0/1, side -1/+1) its corner. (An instance per quad costs per instance: on SwiftShader that was most of
+// the draw, docs/performance.md.)
 // Drawn by the fusion step into the shared framebuffer (lib/fusion/): with LOG_DEPTH defined it writes Cesium's
 // log depth itself (czm_vertexLogDepth here, czm_writeLogDepth in the fragment stage), as no derived command runs.
 
@@ -27,7 +29,6 @@ uniform vec2 u_heightMap;
 
 out vec4 v_color;
 
-const int INSTANCES_PER_PARTICLE = 1 + TRAIL_LENGTH * SUBDIVISIONS;
 const vec3 WGS84_RADII_SQUARED = vec3(6378137.0 * 6378137.0, 6378137.0 * 6378137.0, 6356752.3142451793 * 6356752.3142451793);
 
 ivec2 particleTexel;
@@ -89,8 +90,8 @@ vec4 offsetQuad(vec4 clipFrom, vec4 clipTo, float widthPx) {
 const vec4 CULLED = vec4(2.0, 2.0, 2.0, 1.0);
 
 void drawParticle() {
-  int particle = gl_InstanceID / INSTANCES_PER_PARTICLE;
-  int piece = gl_InstanceID - particle * INSTANCES_PER_PARTICLE;
+  int particle = gl_InstanceID;
+  int piece = gl_VertexID / 6;
   particleTexel = ivec2(particle - (particle / int(u_textureWidth)) * int(u_textureWidth), particle / int(u_textureWidth));
   vec4 state = texelFetch(u_state, particleTexel, 0);
   vec4 velocity = texelFetch(u_velocity, particleTexel, 0);

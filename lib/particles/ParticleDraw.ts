@@ -39,7 +39,14 @@ import type { ParticleTextures } from "./ParticleTextures";
 export const SMOOTH_SUBDIVISIONS = 4;
 
 /** Two triangles of a quad: (end 0/1, side −1/+1) per vertex. */
-const CORNERS = new Float32Array([0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1]);
+const QUAD_CORNERS = [0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1];
+
+/** The corners of `quads` quads in a row: one instance, one particle's head and trail pieces. */
+function cornersOf(quads: number): Float32Array {
+  const corners = new Float32Array(quads * QUAD_CORNERS.length);
+  for (let q = 0; q < quads; q++) corners.set(QUAD_CORNERS, q * QUAD_CORNERS.length);
+  return corners;
+}
 
 /** The draw pass's uniform values, set by the primitive. */
 export class DrawParameters {
@@ -53,8 +60,9 @@ export class DrawParameters {
 }
 
 /**
- * The particles' one draw (heads and trails in one instanced DrawCommand). The fusion step (lib/fusion/) runs it
- * into the shared framebuffer, depth-tested against the scene's depth and writing its own, premultiplied.
+ * The particles' one draw (heads and trails in one instanced DrawCommand, an instance per particle). The fusion
+ * step (lib/fusion/) runs it into the shared framebuffer, depth-tested against the scene's depth and writing its
+ * own, premultiplied.
  */
 export class ParticleDraw {
   readonly params = new DrawParameters();
@@ -63,6 +71,7 @@ export class ParticleDraw {
   private builtTrailLength = 0;
   private builtSmooth = false;
   private builtLogDepth = false;
+  private builtQuads = 0;
   private vertexArray: VertexArray | undefined;
   private rampTexture: TextureType | undefined;
   private readonly rampTexels = new Uint8Array(RAMP_TEXELS * 4);
@@ -81,7 +90,6 @@ export class ParticleDraw {
       // Run by the fusion step, not binned by Cesium; the pass only names where it belongs.
       pass: Pass.OPAQUE,
       primitiveType: PrimitiveType.TRIANGLES,
-      count: 6,
       boundingVolume: this.boundingSphere,
       cull: true,
       uniformMap: {
@@ -155,11 +163,18 @@ export class ParticleDraw {
       this.builtSmooth = smooth;
       this.builtLogDepth = logDepth;
     }
-    if (this.vertexArray === undefined) {
-      const corners = Buffer.createVertexBuffer({ context, typedArray: CORNERS, usage: BufferUsage.STATIC_DRAW });
+    const quads = 1 + textures.trailLength * subdivisions;
+    if (this.vertexArray === undefined || quads !== this.builtQuads) {
+      this.vertexArray?.destroy();
+      const corners = Buffer.createVertexBuffer({
+        context,
+        typedArray: cornersOf(quads),
+        usage: BufferUsage.STATIC_DRAW,
+      });
       this.vertexArray = createVertexArray(context, [
         { index: 0, vertexBuffer: corners, componentsPerAttribute: 2, componentDatatype: ComponentDatatype.FLOAT },
       ]);
+      this.builtQuads = quads;
     }
     this.renderState ??= RenderState.fromCache({
       depthTest: { enabled: true, func: DepthFunction.LESS },
@@ -171,7 +186,7 @@ export class ParticleDraw {
     command.shaderProgram = this.program;
     command.vertexArray = this.vertexArray;
     command.renderState = this.renderState;
-    command.instanceCount = count * (1 + textures.trailLength * subdivisions);
+    command.instanceCount = count;
   }
 
   private updateBoundingSphere(bounds: VolumeBounds): void {
