@@ -77,8 +77,12 @@ export const PARTICLE_DEFAULTS: Readonly<ResolvedParticleOptions> = Object.freez
   verticalMotion: false,
   /** Drawn height = height above the ellipsoid × this; use the volume's exaggeration so the two line up. */
   heightExaggeration: DEFAULT_HEIGHT_EXAGGERATION,
-  /** "euler" (the paper), "rk2" (midpoint) or "rk4". Changing it rebuilds the update shader. */
-  integrator: "rk2" as ParticleIntegrator,
+  /**
+   * "euler" (the paper), "rk2" (midpoint) or "rk4". Changing it rebuilds the update shader. RK4: as cheap as the
+   * others at this count (the draw dominates) and, in the typhoon's core, 4–20 times closer to the true path at the
+   * steps slow frames give (docs/accuracy.md).
+   */
+  integrator: "rk4" as ParticleIntegrator,
   /** Seed of the particles' random numbers (spawn places, lifetimes, drops); same seed and steps, same run. */
   seed: 1,
   /** Stored earlier positions per particle (the trail's points); 2 to 64. Reallocates the trail texture. */

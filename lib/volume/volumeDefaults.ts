@@ -100,8 +100,11 @@ export const VOLUME_DEFAULTS = {
   variable: "speed",
   /** False draws nothing and pushes no command. */
   show: true,
-  /** Resampling method (paper §3.1.1 and §3.1.3). */
-  interpolation: "hybrid" as InterpolationMode,
+  /**
+   * Resampling method (paper §3.1.1 and §3.1.3). Hardware trilinear: faster and more accurate than the paper's
+   * hybrid on every view measured (docs/performance.md).
+   */
+  interpolation: "trilinear" as InterpolationMode,
   /** s of Eq. 9: every s-th sample is trilinear, the ones between are linear in the two trilinear anchors. */
   hybridSpacing: 3,
   /** Distance between samples along a ray, in voxels (the ray's length in texel units of the level shown). */

@@ -178,9 +178,9 @@ test("every panel drives its primitive property, the URL's hash follows, and ope
   const defaults = await layerState(page);
   expect(defaults).toMatchObject({
     variable: "speed",
-    interpolation: "hybrid",
+    interpolation: "trilinear",
     particleCount: 4096,
-    integrator: "rk2",
+    integrator: "rk4",
   });
 
   const edits = {

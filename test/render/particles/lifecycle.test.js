@@ -94,7 +94,7 @@ test("run-time option changes rebuild only what depends on them", async () => {
       ],
     },
     { levels: [1, 2] },
-    { integrator: "rk4" },
+    { integrator: "euler" },
     { smoothTrails: true },
     { trailLength: 24 },
     { particleCount: 512 },

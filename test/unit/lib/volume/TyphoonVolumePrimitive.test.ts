@@ -68,7 +68,7 @@ describe("TyphoonVolumePrimitive options", () => {
   test("setters check their value too and keep the old one on error", () => {
     const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
     expect(() => (volume.interpolation = "linear" as "nearest")).toThrow(/interpolation/);
-    expect(volume.interpolation).toBe("hybrid");
+    expect(volume.interpolation).toBe("trilinear");
     volume.interpolation = "nearest";
     expect(volume.interpolation).toBe("nearest");
     expect(() => (volume.clip = { minimumHeightM: 5000, maximumHeightM: 1000 })).toThrow(/clip.maximumHeightM/);
