@@ -54,9 +54,11 @@ const format = (v) => (Math.abs(v) >= 1000 || (Math.abs(v) < 0.01 && v !== 0) ? 
  * @returns {string} an SVG document
  */
 export function scatterChart(spec) {
-  const width = spec.width ?? 720;
+  // The legend's column fits the longest series name (about 6.2 px a character at 11 px sans-serif).
+  const legendWidth = Math.max(170, 40 + 6.2 * Math.max(0, ...spec.series.map((s) => s.name.length)));
+  const width = spec.width ?? 550 + legendWidth;
   const height = spec.height ?? 440;
-  const margin = { left: 70, right: 170, top: 36, bottom: 50 };
+  const margin = { left: 70, right: legendWidth, top: 36, bottom: 50 };
   const all = spec.series.flatMap((s) => s.points).filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
   if (all.length === 0) throw new Error(`chart "${spec.title}": no finite points`);
   const range = (/** @type {number[]} */ values, /** @type {boolean} */ log) => {

@@ -1,6 +1,6 @@
 // Browser side: the time of one rendered frame. GPU time from EXT_disjoint_timer_query_webgl2 where the context
-// has it (SwiftShader does: its "GPU" is the CPU, so the figure is the rendering work itself), and always the wall
-// time up to a one-pixel read that waits for the frame to finish, so no queued frame hides in the next one.
+// has it (the headless Chromium here does not expose it on SwiftShader), and always the wall time up to a one-pixel
+// read that waits for the frame to finish, so no queued frame hides in the next one.
 
 /** @param {WebGL2RenderingContext} gl */
 export function createFrameTimer(gl) {
@@ -37,4 +37,10 @@ export function median(values) {
   if (sorted.length === 0) return null;
   const mid = Math.floor(sorted.length / 2);
   return sorted.length % 2 === 1 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+}
+
+/** The renderer the figures were measured on: the GPU's name where the browser tells it, else WebGL's RENDERER. */
+export function rendererName(gl) {
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  return info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
 }

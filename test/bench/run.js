@@ -8,7 +8,15 @@ import { fileURLToPath } from "node:url";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const quick = process.argv.includes("--quick") ? ["--quick"] : [];
-const BENCHES = [["volume.js", ...quick], ["particles.js", ...quick], ["precision.js"]];
+const BENCHES = [
+  ["volume.js", ...quick],
+  ["particles.js", ...quick],
+  ["precision.js"],
+  ["temporal.js"],
+  ["scale.js"],
+  ["baseline-volume.js", ...quick],
+  ["baseline-particles.js", ...quick],
+];
 const started = performance.now();
 for (const [script, ...args] of BENCHES) {
   console.log(`bench: ${script} ${args.join(" ")}`);

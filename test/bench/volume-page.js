@@ -7,7 +7,7 @@
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas } from "/test/render/harness/bare-scene.js";
 import { waitForVolume } from "/test/render/volume/setup.js";
-import { createFrameTimer, median } from "/test/bench/frame-timer.js";
+import { createFrameTimer, median, rendererName } from "/test/bench/frame-timer.js";
 import { maskOf, rmse, ssim } from "/test/bench/image-metrics.js";
 
 const REFERENCE = { interpolation: "trilinear-manual", stepVoxels: 0.5 / 16, maximumSamples: 4096, jitter: false };
@@ -89,7 +89,7 @@ export async function runVolumeView(spec) {
   field.destroy();
   return {
     timer: timer.source,
-    renderer: gl.getParameter(gl.getExtension("WEBGL_debug_renderer_info")?.UNMASKED_RENDERER_WEBGL ?? gl.RENDERER),
+    renderer: rendererName(gl),
     empty,
     coveredRatio: covered / (spec.width * spec.height),
     eyewallRatio: eyewall / (spec.width * spec.height),

@@ -13,19 +13,14 @@ import { launchBrowser } from "../render/harness/browser.js";
 import { runInBenchPage } from "./bench-page.js";
 import { paretoFront, scatterChart } from "./chart.js";
 import { writeMarkdown } from "./markdown.js";
+import { VOLUME_VIEWS } from "./volume-views.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const OUT = path.join(ROOT, "docs/bench");
 const quick = process.argv.includes("--quick");
 const WIDTH = 160;
 const HEIGHT = 120;
-const TIME = "2017-08-23T00:00:00Z"; // Hato at 46 m/s, 114.5° E 21.5° N, six hours before landfall
-const VIEWS = [
-  { name: "top", camera: { longitude: 114.5, latitude: 21.5, height: 900_000, pitch: -90 } },
-  { name: "oblique", camera: { longitude: 114.5, latitude: 17.0, height: 800_000, pitch: -45 } },
-  // From 250 km south of the eye at 100 km (drawn heights are ×30), looking north through the eyewall.
-  { name: "grazing", camera: { longitude: 114.5, latitude: 19.2, height: 100_000, pitch: -8 } },
-];
+const TIME = "2017-08-23T00:00:00Z"; // see volume-views.js
 const STEPS = quick ? [0.5, 1] : [0.25, 0.5, 1, 2];
 const SPACINGS = quick ? [3] : [2, 3, 4, 5, 6];
 
@@ -64,7 +59,7 @@ const started = performance.now();
 /** @type {Record<string, any>} */
 const views = {};
 try {
-  for (const view of VIEWS) {
+  for (const view of VOLUME_VIEWS) {
     const result = await runInBenchPage({
       browser: chromium.browser,
       serverUrl: server.url,
@@ -162,5 +157,5 @@ for (const [name, view] of Object.entries(views)) {
 }
 await writeMarkdown(path.join(OUT, "volume.md"), lines);
 console.log(
-  `bench:volume: wrote docs/bench/volume.json, volume.md and ${VIEWS.length} charts in ${report.seconds.toFixed(0)} s`,
+  `bench:volume: wrote docs/bench/volume.json, volume.md and ${VOLUME_VIEWS.length} charts in ${report.seconds.toFixed(0)} s`,
 );

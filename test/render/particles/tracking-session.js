@@ -11,12 +11,16 @@ export const WORK = path.join(REPO_ROOT, ".tmp/render-particles");
 
 /** Writes the tile sets of the named flows (16-bit, u and v). */
 export async function writeFlows(names) {
-  rmSync(WORK, { recursive: true, force: true });
-  mkdirSync(WORK, { recursive: true });
-  for (const name of names) {
-    const flow = FLOWS[name];
+  await writeFlowTileSets(Object.fromEntries(names.map((name) => [name, FLOWS[name]])), WORK);
+}
+
+/** Writes each flow's tile set (16-bit u and v, and w where it has one) under workDir/<name>, emptying workDir. */
+export async function writeFlowTileSets(flows, workDir) {
+  rmSync(workDir, { recursive: true, force: true });
+  mkdirSync(workDir, { recursive: true });
+  for (const [name, flow] of Object.entries(flows)) {
     await writeTileSet({
-      outDir: path.join(WORK, name),
+      outDir: path.join(workDir, name),
       grid: gridOf(flow),
       times: flow.times,
       variables: [
