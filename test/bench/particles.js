@@ -28,14 +28,15 @@ const quick = process.argv.includes("--quick");
 const INTEGRATORS = ["euler", "rk2", "rk4"];
 const TURN_S = 48 * 3600;
 const STEPS_S = quick ? [1800, 3600] : [900, 1800, 3600, 7200];
-// Software rendering draws about 70,000 trail segments a second, so 1M particles (16M segments a frame) is out of
-// reach here; the count series stops at 262,144 and the growth is read from its slope.
 const TYPHOON_START = "2017-08-22T12:00:00Z";
 const TYPHOON_HOURS = 6;
 const TYPHOON_RINGS_KM = [30, 50, 75, 100, 150, 250, 400, 600];
 // From what a playing clock gives (a minute a frame) to the one-hour cap on a step (maximumStepS).
 const TYPHOON_STEPS_S = quick ? [300, 1800] : [60, 300, 900, 1800, 3600];
 const COUNTS = quick ? [1024, 16384] : [1024, 4096, 16384, 65536, 262144];
+// 1M particles (the library's limit) take about 20 s a frame in software: measured for the default integrator only,
+// in a page of its own so that no single page call nears the browser protocol's timeout.
+const MILLION = quick ? [] : [{ particleCount: 1 << 20, integrator: "rk4", trailLength: 2, smoothTrails: false }];
 
 /** Error after one turn, km: median and 95th percentile over the particles 1° to 6° from the centre. */
 async function accuracy() {
@@ -168,8 +169,9 @@ async function costs() {
       [false, true].map((smoothTrails) => ({ particleCount: 4096, integrator: "rk2", trailLength, smoothTrails })),
     ),
   ];
-  try {
-    const result = await runInBenchPage({
+  /** @param {object[]} list @param {number} repeats */
+  const run = (list, repeats) =>
+    runInBenchPage({
       browser: chromium.browser,
       serverUrl: server.url,
       width: 320,
@@ -183,10 +185,13 @@ async function costs() {
         height: 240,
         time: "2017-08-22T12:00:00Z",
         camera: { longitude: 114.5, latitude: 19, height: 3_500_000, pitch: -90 },
-        configs,
-        repeats: quick ? 3 : 5,
+        configs: list,
+        repeats,
       },
     });
+  try {
+    const result = await run(configs, quick ? 3 : 5);
+    if (MILLION.length > 0) result.results.push(...(await run(MILLION, 3)).results);
     return result;
   } finally {
     await chromium.close();
