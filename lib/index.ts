@@ -52,6 +52,7 @@ export { buildTransferFunction } from "./volume/transferFunction";
 export {
   renderReferenceImage,
   marchRay,
+  volumeSource,
   type MarchSettings,
   type RayAt,
   type SampleVisitor,

@@ -21,6 +21,7 @@ const quick = process.argv.includes("--quick");
 const WIDTH = 160;
 const HEIGHT = 120;
 const TIME = "2017-08-23T00:00:00Z"; // see volume-views.js
+const EYEWALL_MPS = 30;
 const STEPS = quick ? [0.5, 1] : [0.25, 0.5, 1, 2];
 const SPACINGS = quick ? [3] : [2, 3, 4, 5, 6];
 
@@ -77,7 +78,7 @@ try {
         base: { valueRange: [0, 50], maximumSamples: 4096 },
         configs: configurations(),
         repeats: 3,
-        eyewallMps: 30,
+        eyewallMps: EYEWALL_MPS,
       },
     });
     views[view.name] = { camera: view.camera, ...result };
@@ -112,7 +113,7 @@ const lines = [
   `Measured by \`npm run bench:volume\` on ${report.date.slice(0, 10)}: ${report.machine}, ${report.renderer}, ` +
     `${report.resolution}, timer: ${report.timer}. Cost is the volume's share of the frame (frame with the volume ` +
     "minus the empty frame), median of repeated renders; error is against the reference image " +
-    `(${report.reference}). Eyewall: the pixels whose rays meet 30 m/s or more.`,
+    `(${report.reference}). Eyewall: the pixels whose rays meet ${EYEWALL_MPS} m/s or more.`,
   "",
 ];
 for (const [name, view] of Object.entries(views)) {
@@ -145,13 +146,20 @@ for (const [name, view] of Object.entries(views)) {
     `Rays that meet the volume: ${(100 * view.coveredRatio).toFixed(0)} % of the pixels; eyewall ` +
       `${(100 * view.eyewallRatio).toFixed(1)} %. Without jitter and edges (★ on the Pareto front):`,
     "",
-    "| configuration | cost ms | RMSE | SSIM | eyewall RMSE | eyewall SSIM |",
-    "| --- | --- | --- | --- | --- | --- |",
+    "| configuration | cost ms | RMSE | SSIM | eyewall RMSE | eyewall SSIM | peak error median / 95 % / worst m/s | eyewall peak bias m/s |",
+    "| --- | --- | --- | --- | --- | --- | --- | --- |",
     ...plain.map(
       (/** @type {any} */ r) =>
         `| ${label(r.config)}${front.has(label(r.config)) ? " ★" : ""} | ${cost(r).toFixed(2)} | ${r.rmse.toFixed(2)} | ` +
-        `${r.ssim.toFixed(4)} | ${r.eyewallRmse.toFixed(2)} | ${r.eyewallSsim.toFixed(4)} |`,
+        `${r.ssim.toFixed(4)} | ${r.eyewallRmse.toFixed(2)} | ${r.eyewallSsim.toFixed(4)} | ` +
+        `${r.peakMedianMps.toFixed(2)} / ${r.peak95Mps.toFixed(2)} / ${r.peakWorstMps.toFixed(2)} | ` +
+        `${r.eyewallPeakBiasMps === null ? "—" : r.eyewallPeakBiasMps.toFixed(2)} |`,
     ),
+    "",
+    "Peak error: the largest wind speed each ray samples (the whole ray, no early termination), against the " +
+      "reference method's, on every fourth pixel of every fourth row, from the CPU twin of the shader (which the " +
+      "render tests hold to the GPU); trilinear there is exact trilinear, as the manual mode computes it. Eyewall " +
+      `peak bias: the mean signed error over the rays whose reference peak is ${EYEWALL_MPS} m/s or more.`,
     "",
   );
 }
