@@ -16,6 +16,7 @@ const BENCHES = [
   ["scale.js"],
   ["baseline-volume.js", ...quick],
   ["baseline-particles.js", ...quick],
+  ["stability-pictures.js"],
 ];
 const started = performance.now();
 for (const [script, ...args] of BENCHES) {

@@ -8,10 +8,11 @@
 //   field itself (what a tool could do with ERA5: the weakest wind inside the ring of strongest wind).
 // Wind speed at 1000 hPa on a 0.25° grid over 105–130° E, 10–35° N, at a quarter, half and three quarters of each
 // step, over the 24 hours before landfall; error over the whole grid and within 150 km of the true eye; cost as CPU
-// time per blended grid. Writes docs/bench/temporal.json, temporal.svg and temporal.md.
+// time per blended grid. Writes docs/bench/temporal.json, temporal.svg, temporal-ghost.png and temporal.md.
 import { writeFileSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import { PNG } from "pngjs";
 import { evaluateStorm, hatoStormAt } from "../../data-tools/synth/hato.js";
 import { scatterChart } from "./chart.js";
 import { median } from "./frame-timer.js";
@@ -198,6 +199,62 @@ for (const gapH of [1, 3, 6]) {
     });
   }
 }
+/**
+ * The ghost, pictured: wind speed ±2° around the true eye halfway between two steps 6 hours apart, at 0.05° (the
+ * gridded steps read bilinearly), each panel scaled ×3: the truth, the linear blend, the motion-compensated blend
+ * with the track found in the grid. Blue 0 through green and yellow to red 50 m/s.
+ */
+function ghostPicture() {
+  const t0 = START;
+  const t1 = t0 + 6 * HOUR;
+  const t = t0 + 3 * HOUR;
+  const a = speedField(t0);
+  const b = speedField(t1);
+  const [ca, cb] = [findCentre(a), findCentre(b)];
+  const [dx, dy] = [cb[0] - ca[0], cb[1] - ca[1]];
+  const storm = hatoStormAt(t);
+  const n = 81;
+  const scale = 3;
+  const gap = 2;
+  const panels = [
+    (/** @type {number} */ lon, /** @type {number} */ lat) => evaluateStorm(storm, lon, lat, 1000).speedMps,
+    (/** @type {number} */ gx, /** @type {number} */ gy) => 0.5 * bilinear(a, gx, gy) + 0.5 * bilinear(b, gx, gy),
+    (/** @type {number} */ gx, /** @type {number} */ gy) =>
+      0.5 * bilinear(a, gx - 0.5 * dx, gy - 0.5 * dy) + 0.5 * bilinear(b, gx + 0.5 * dx, gy + 0.5 * dy),
+  ];
+  const png = new PNG({ width: panels.length * (n * scale + gap) - gap, height: n * scale });
+  png.data.fill(255);
+  const ramp = [
+    [0, 0, 255],
+    [0, 190, 255],
+    [0, 255, 0],
+    [255, 255, 0],
+    [255, 0, 0],
+  ];
+  panels.forEach((panel, k) => {
+    for (let py = 0; py < n; py++) {
+      for (let px = 0; px < n; px++) {
+        const lon = storm.longitudeDeg + (px - (n - 1) / 2) * 0.05;
+        const lat = storm.latitudeDeg + ((n - 1) / 2 - py) * 0.05;
+        const value = k === 0 ? panel(lon, lat) : panel((lon - lonOf(0)) / STEP_DEG, (lat - latOf(0)) / STEP_DEG);
+        const x = Math.min(0.9999, Math.max(0, value / 50)) * (ramp.length - 1);
+        const i = Math.floor(x);
+        const colour = ramp[i].map((c, ch) => c + (ramp[i + 1][ch] - c) * (x - i));
+        for (let sy = 0; sy < scale; sy++) {
+          for (let sx = 0; sx < scale; sx++) {
+            const o = 4 * (k * (n * scale + gap) + px * scale + sx + png.width * (py * scale + sy));
+            png.data[o] = colour[0];
+            png.data[o + 1] = colour[1];
+            png.data[o + 2] = colour[2];
+          }
+        }
+      }
+    }
+  });
+  writeFileSync(path.join(OUT, "temporal-ghost.png"), PNG.sync.write(png));
+}
+ghostPicture();
+
 const report = {
   date: new Date().toISOString(),
   field: "wind speed at 1000 hPa, 0.25°, 105–130° E × 10–35° N, 2017-08-22T06Z to 2017-08-23T06Z",
@@ -237,6 +294,12 @@ await writeMarkdown(path.join(OUT, "temporal.md"), [
     `strongest, which jumps between cells). Cost: ${report.cost}.`,
   "",
   "![temporal](temporal.svg)",
+  "",
+  "Halfway between two steps 6 hours apart (2017-08-22T09Z), ±2° around the true eye, left to right: the truth, " +
+    "the linear blend (two half-eyes: the ghost), the motion-compensated blend with the track found in the grid. " +
+    "Blue 0 m/s through green and yellow to red 50 m/s.",
+  "",
+  "![ghost](temporal-ghost.png)",
   "",
   "| input every | method | RMSE, whole grid | RMSE within 150 km of the eye | worst error | cost per grid |",
   "| --- | --- | --- | --- | --- | --- |",
