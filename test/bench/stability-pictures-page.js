@@ -27,3 +27,30 @@ export async function renderVolumeStrip(spec) {
   field.destroy();
   return { images, glError };
 }
+
+/**
+ * Paths of one particle in the analytic solid-body rotation (test/render/particles/flows.js), stepped by each
+ * integrator with the CPU twin of the update shader: [longitude, latitude] after every step.
+ * @param {{ integrators: string[], start: number[], dtS: number, steps: number }} spec
+ */
+export async function traceRotation(spec) {
+  const { FLOWS } = await import("/test/render/particles/flows.js");
+  const flow = FLOWS.rotation;
+  const sampler = (lon, lat, h, t, out) => {
+    flow.wind(lon, lat, h, t, out);
+    return true;
+  };
+  const domain = { west: 0, south: -80, east: 359, north: 80, minimumHeightM: -1e6, maximumHeightM: 1e6 };
+  const scratch = CesiumTyphoon.createIntegratorScratch();
+  const paths = {};
+  for (const integrator of spec.integrators) {
+    const p = new Float64Array([spec.start[0], spec.start[1], 1000]);
+    const path = [[p[0], p[1]]];
+    for (let k = 0; k < spec.steps; k++) {
+      if (!CesiumTyphoon.stepParticle(integrator, p, k * spec.dtS, spec.dtS, sampler, domain, false, scratch)) break;
+      path.push([p[0], p[1]]);
+    }
+    paths[integrator] = path;
+  }
+  return { paths, center: flow.center };
+}
