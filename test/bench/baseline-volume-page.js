@@ -9,7 +9,8 @@
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas } from "/test/render/harness/bare-scene.js";
 import { waitForVolume } from "/test/render/volume/setup.js";
-import { createFrameTimer, median, rendererName } from "/test/bench/frame-timer.js";
+import { forEveryPixelRay, layoutOf } from "/test/render/volume/cpu-twin.js";
+import { createFrameTimer, overEmpty, rendererName } from "/test/bench/frame-timer.js";
 import { maskOf, rmse, ssim } from "/test/bench/image-metrics.js";
 
 const REFERENCE = { interpolation: "trilinear-manual", stepVoxels: 0.5 / 16, maximumSamples: 4096, jitter: false };
@@ -109,11 +110,10 @@ export async function runVolumeBaseline(spec) {
   const values = await field.loadVolume(volume.variable, textures.timeIndex0, textures.level);
   const heights = field.grid.heights;
   const render = () => viewer.render();
+  // One frame first, so that no change of options is timed.
   const timed = async () => {
     render();
-    const runs = [];
-    for (let i = 0; i < spec.repeats; i++) runs.push(await timer.time(render));
-    return { wallMs: median(runs.map((r) => r.wallMs)), gpuMs: median(runs.map((r) => r.gpuMs)) };
+    return timer.median(render, spec.repeats);
   };
   const image = () => {
     render();
@@ -127,8 +127,7 @@ export async function runVolumeBaseline(spec) {
     if (key) pictures[key] = Array.from(picture);
     return {
       frameWallMs: cost.wallMs,
-      wallMs: cost.wallMs - empty.wallMs,
-      gpuMs: cost.gpuMs === null || empty.gpuMs === null ? null : cost.gpuMs - empty.gpuMs,
+      ...overEmpty(cost, empty),
       rmse: rmse(picture, truth),
       ssim: ssim(picture, truth, spec.width, spec.height),
     };
@@ -143,21 +142,9 @@ export async function runVolumeBaseline(spec) {
   let covered = 0;
   for (const m of maskOf(reference, 2)) covered += m;
 
-  // Our samples per ray over the whole path (no early termination), from the CPU twin of the shader on every
-  // fourth pixel of every fourth row.
-  const layout = CesiumTyphoon.createLayout();
-  CesiumTyphoon.updateLayout(
-    layout,
-    textures.bounds,
-    size,
-    heights,
-    volume.clip,
-    volume.heightExaggeration,
-    scene.verticalExaggeration,
-    scene.verticalExaggerationRelativeHeight,
-  );
-  // Our CPU ray caster on every pixel's ray, the field read as 0 (clear) so that no ray ends early: calls
+  // Our CPU ray caster on the pixel rays, the field read as 0 (clear) so that no ray ends early: calls
   // visit(x, y, samples, first t, last t) for each ray that meets the volume.
+  const layout = layoutOf(viewer, field, volume, textures);
   const clearSource = { value: () => 0 };
   const marchPixels = (stepVoxels, every, visit) => {
     const settings = {
@@ -170,8 +157,6 @@ export async function runVolumeBaseline(spec) {
       table: volume.transferFunctionTable,
       sampleOffset: 0.5,
     };
-    const pickRay = new Cesium.Ray();
-    const ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
     const pixel = new Float64Array(4);
     let first;
     let last = 0;
@@ -180,16 +165,11 @@ export async function runVolumeBaseline(spec) {
       last = t;
       return true;
     };
-    for (let y = every >> 1; y < spec.height; y += every) {
-      for (let x = every >> 1; x < spec.width; x += every) {
-        viewer.camera.getPickRay(new Cesium.Cartesian2(x + 0.5, y + 0.5), pickRay);
-        ray.origin = [pickRay.origin.x, pickRay.origin.y, pickRay.origin.z];
-        ray.direction = [pickRay.direction.x, pickRay.direction.y, pickRay.direction.z];
-        first = undefined;
-        const samples = CesiumTyphoon.marchRay(ray, layout, clearSource, settings, pixel, track);
-        if (samples > 0) visit(x, y, samples, first, last);
-      }
-    }
+    forEveryPixelRay(viewer.camera, spec.width, spec.height, every, (x, y, ray) => {
+      first = undefined;
+      const samples = CesiumTyphoon.marchRay(ray, layout, clearSource, settings, pixel, track);
+      if (samples > 0) visit(x, y, samples, first, last);
+    });
   };
   /** Our mean samples per ray at `stepVoxels`, from every fourth pixel of every fourth row. */
   const ourSamplesPerRay = (stepVoxels) => {

@@ -8,11 +8,11 @@ import { mkdirSync, writeFileSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { PNG } from "pngjs";
 import { ensureSample } from "../../examples/sample.js";
 import { startServer } from "../../examples/server.js";
 import { launchBrowser } from "../render/harness/browser.js";
 import { runInBenchPage } from "./bench-page.js";
+import { pictureGrid } from "./picture-grid.js";
 import { scatterChart } from "./chart.js";
 import { writeMarkdown } from "./markdown.js";
 import { VOLUME_VIEWS } from "./volume-views.js";
@@ -78,23 +78,14 @@ try {
 // The figure: a row per view of the reference, ours (hardware trilinear) and the VoxelPrimitive at each level
 // count, all at the picture step.
 const order = ["reference", "trilinear", ...VOXEL_LEVELS.map((n) => `voxel${n}`)];
-const strip = new PNG({ width: WIDTH * order.length, height: HEIGHT * VIEWS.length });
-VIEWS.forEach((view, row) => {
-  order.forEach((key, column) => {
-    const rgba = views[view.name].pictures[key];
-    for (let y = 0; y < HEIGHT; y++) {
-      for (let x = 0; x < WIDTH; x++) {
-        const from = 4 * (x + WIDTH * y);
-        const to = 4 * (column * WIDTH + x + strip.width * (row * HEIGHT + y));
-        for (let c = 0; c < 3; c++) strip.data[to + c] = rgba[from + c];
-        strip.data[to + 3] = 255;
-      }
-    }
-  });
-  delete views[view.name].pictures;
-});
+const grid = pictureGrid(
+  VIEWS.map((view) => order.map((key) => views[view.name].pictures[key])),
+  WIDTH,
+  HEIGHT,
+);
+for (const view of VIEWS) delete views[view.name].pictures;
 mkdirSync(OUT, { recursive: true });
-writeFileSync(path.join(OUT, "baseline-volume.png"), PNG.sync.write(strip));
+writeFileSync(path.join(OUT, "baseline-volume.png"), grid);
 
 const first = Object.values(views)[0];
 const report = {

@@ -28,6 +28,20 @@ export function createFrameTimer(gl) {
       }
       return { wallMs, gpuMs };
     },
+    /** Renders `repeats` frames with `render()`; resolves their median { wallMs, gpuMs }. */
+    async median(render, repeats) {
+      const runs = [];
+      for (let i = 0; i < repeats; i++) runs.push(await this.time(render));
+      return { wallMs: median(runs.map((r) => r.wallMs)), gpuMs: median(runs.map((r) => r.gpuMs)) };
+    },
+  };
+}
+
+/** A primitive's share of the frame: `cost` minus the empty scene's, wall and GPU (null where either has none). */
+export function overEmpty(cost, empty) {
+  return {
+    wallMs: cost.wallMs - empty.wallMs,
+    gpuMs: cost.gpuMs === null || empty.gpuMs === null ? null : cost.gpuMs - empty.gpuMs,
   };
 }
 

@@ -4,7 +4,7 @@
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer } from "/test/render/harness/bare-scene.js";
-import { createFrameTimer, median } from "/test/bench/frame-timer.js";
+import { createFrameTimer, overEmpty } from "/test/bench/frame-timer.js";
 
 /**
  * @param {{ manifest: string, width: number, height: number, time: string, camera: object, configs: object[],
@@ -24,13 +24,8 @@ export async function runParticleCosts(spec) {
     viewer.clock.currentTime = Cesium.JulianDate.addSeconds(start, 300 * frame, new Cesium.JulianDate());
     viewer.render();
   };
-  const timed = async () => {
-    const runs = [];
-    for (let i = 0; i < spec.repeats; i++) runs.push(await timer.time(render));
-    return { wallMs: median(runs.map((r) => r.wallMs)), gpuMs: median(runs.map((r) => r.gpuMs)) };
-  };
   render();
-  const empty = await timed();
+  const empty = await timer.median(render, spec.repeats);
   const results = [];
   for (const config of spec.configs) {
     const particles = viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, ...config }));
@@ -39,11 +34,10 @@ export async function runParticleCosts(spec) {
       render();
       await new Promise((resolve) => setTimeout(resolve, 5));
     }
-    const cost = await timed();
+    const cost = await timer.median(render, spec.repeats);
     results.push({
       config,
-      wallMs: cost.wallMs - empty.wallMs,
-      gpuMs: cost.gpuMs === null || empty.gpuMs === null ? null : cost.gpuMs - empty.gpuMs,
+      ...overEmpty(cost, empty),
     });
     viewer.scene.primitives.remove(particles);
   }

@@ -5,7 +5,7 @@
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer } from "/test/render/harness/bare-scene.js";
 import { waitForVolume } from "/test/render/volume/setup.js";
-import { createFrameTimer, median } from "/test/bench/frame-timer.js";
+import { createFrameTimer } from "/test/bench/frame-timer.js";
 
 /** @param {{ manifest: string, width: number, height: number, time: string, camera: object, repeats: number }} spec */
 export async function runScaleView(spec) {
@@ -14,8 +14,8 @@ export async function runScaleView(spec) {
   setView(viewer, spec.camera);
   const gl = viewer.scene.context._gl;
   const timer = createFrameTimer(gl);
-  const empty = [];
-  for (let i = 0; i < spec.repeats; i++) empty.push((await timer.time(() => viewer.render())).wallMs);
+  const render = () => viewer.render();
+  const empty = await timer.median(render, spec.repeats);
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
   viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, valueRange: [0, 50] }));
   viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 4096 }));
@@ -29,15 +29,14 @@ export async function runScaleView(spec) {
     steady = bytes === last ? steady + 1 : 0;
     last = bytes;
   }
-  const frames = [];
-  for (let i = 0; i < spec.repeats; i++) frames.push((await timer.time(() => viewer.render())).wallMs);
+  const frame = await timer.median(render, spec.repeats);
   const textures = field.getVolumeTextures(viewer.scene.frameState, "speed", viewer.clock.currentTime);
   const result = {
     levels: field.manifest.tiles.levels.length,
     level: textures.level,
     texture: [textures.texture0.width, textures.texture0.height, textures.texture0.depth],
     residentBytes: field.residentBytes,
-    frameMs: median(frames) - median(empty),
+    frameMs: frame.wallMs - empty.wallMs,
     glError: gl.getError(),
   };
   field.destroy();

@@ -7,11 +7,11 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { PNG } from "pngjs";
 import { ensureSample } from "../../examples/sample.js";
 import { startServer } from "../../examples/server.js";
 import { launchBrowser } from "../render/harness/browser.js";
 import { runInBenchPage } from "./bench-page.js";
+import { pictureGrid } from "./picture-grid.js";
 import { scatterChart } from "./chart.js";
 import { VOLUME_VIEWS } from "./volume-views.js";
 
@@ -25,24 +25,6 @@ const HYBRID_STRIP = [
   { interpolation: "hybrid", hybridSpacing: 6, stepVoxels: 1 },
   { interpolation: "trilinear", stepVoxels: 2 },
 ];
-
-/** The images (RGBA rows from the top, WIDTH × HEIGHT each) side by side, 2 px apart. */
-function sideBySide(/** @type {number[][]} */ images) {
-  const gap = 2;
-  const strip = new PNG({ width: images.length * (WIDTH + gap) - gap, height: HEIGHT });
-  strip.data.fill(255);
-  images.forEach((rgba, n) => {
-    for (let y = 0; y < HEIGHT; y++) {
-      for (let x = 0; x < WIDTH; x++) {
-        const from = 4 * (x + WIDTH * y);
-        const to = 4 * (n * (WIDTH + gap) + x + strip.width * y);
-        for (let c = 0; c < 3; c++) strip.data[to + c] = rgba[from + c];
-        strip.data[to + 3] = 255;
-      }
-    }
-  });
-  return PNG.sync.write(strip);
-}
 
 await ensureSample();
 const server = await startServer();
@@ -69,7 +51,7 @@ try {
   });
   if (result.glError !== 0) throw new Error(`bench:stability-pictures: WebGL error ${result.glError}`);
   mkdirSync(OUT, { recursive: true });
-  writeFileSync(path.join(OUT, "stability-hybrid.png"), sideBySide(result.images));
+  writeFileSync(path.join(OUT, "stability-hybrid.png"), pictureGrid([result.images], WIDTH, HEIGHT, 2));
   const DT_S = 7200;
   const TURNS = 2;
   const spiral = await runInBenchPage({

@@ -12,10 +12,10 @@
 import { writeFileSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { PNG } from "pngjs";
 import { evaluateStorm, hatoStormAt } from "../../data-tools/synth/hato.js";
 import { scatterChart } from "./chart.js";
 import { median } from "./frame-timer.js";
+import { pictureGrid } from "./picture-grid.js";
 import { writeMarkdown } from "./markdown.js";
 import { distanceKm } from "./great-circle.js";
 
@@ -215,15 +215,12 @@ function ghostPicture() {
   const storm = hatoStormAt(t);
   const n = 81;
   const scale = 3;
-  const gap = 2;
   const panels = [
     (/** @type {number} */ lon, /** @type {number} */ lat) => evaluateStorm(storm, lon, lat, 1000).speedMps,
     (/** @type {number} */ gx, /** @type {number} */ gy) => 0.5 * bilinear(a, gx, gy) + 0.5 * bilinear(b, gx, gy),
     (/** @type {number} */ gx, /** @type {number} */ gy) =>
       0.5 * bilinear(a, gx - 0.5 * dx, gy - 0.5 * dy) + 0.5 * bilinear(b, gx + 0.5 * dx, gy + 0.5 * dy),
   ];
-  const png = new PNG({ width: panels.length * (n * scale + gap) - gap, height: n * scale });
-  png.data.fill(255);
   const ramp = [
     [0, 0, 255],
     [0, 190, 255],
@@ -231,7 +228,9 @@ function ghostPicture() {
     [255, 255, 0],
     [255, 0, 0],
   ];
-  panels.forEach((panel, k) => {
+  const size = n * scale;
+  const pictures = panels.map((panel, k) => {
+    const rgba = new Uint8Array(size * size * 4);
     for (let py = 0; py < n; py++) {
       for (let px = 0; px < n; px++) {
         const lon = storm.longitudeDeg + (px - (n - 1) / 2) * 0.05;
@@ -242,16 +241,14 @@ function ghostPicture() {
         const colour = ramp[i].map((c, ch) => c + (ramp[i + 1][ch] - c) * (x - i));
         for (let sy = 0; sy < scale; sy++) {
           for (let sx = 0; sx < scale; sx++) {
-            const o = 4 * (k * (n * scale + gap) + px * scale + sx + png.width * (py * scale + sy));
-            png.data[o] = colour[0];
-            png.data[o + 1] = colour[1];
-            png.data[o + 2] = colour[2];
+            rgba.set(colour, 4 * (px * scale + sx + size * (py * scale + sy)));
           }
         }
       }
     }
+    return rgba;
   });
-  writeFileSync(path.join(OUT, "temporal-ghost.png"), PNG.sync.write(png));
+  writeFileSync(path.join(OUT, "temporal-ghost.png"), pictureGrid([pictures], size, size, 2));
 }
 ghostPicture();
 

@@ -8,7 +8,8 @@
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas } from "/test/render/harness/bare-scene.js";
 import { waitForVolume } from "/test/render/volume/setup.js";
-import { createFrameTimer, median, rendererName } from "/test/bench/frame-timer.js";
+import { forEveryPixelRay, layoutOf } from "/test/render/volume/cpu-twin.js";
+import { createFrameTimer, overEmpty, rendererName } from "/test/bench/frame-timer.js";
 import { maskOf, rmse, ssim } from "/test/bench/image-metrics.js";
 
 const REFERENCE = { interpolation: "trilinear-manual", stepVoxels: 0.5 / 16, maximumSamples: 4096, jitter: false };
@@ -32,20 +33,7 @@ async function peakSampler(viewer, field, volume, textures, spec) {
   const values0 = await field.loadVolume(volume.variable, textures.timeIndex0, textures.level);
   const values1 = await field.loadVolume(volume.variable, textures.timeIndex1, textures.level);
   const source = CesiumTyphoon.volumeSource({ values0, values1, weight: textures.weight, size });
-  const scene = viewer.scene;
-  const layout = CesiumTyphoon.createLayout();
-  CesiumTyphoon.updateLayout(
-    layout,
-    textures.bounds,
-    size,
-    field.grid.heights,
-    volume.clip,
-    volume.heightExaggeration,
-    scene.verticalExaggeration,
-    scene.verticalExaggerationRelativeHeight,
-  );
-  const pickRay = new Cesium.Ray();
-  const ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
+  const layout = layoutOf(viewer, field, volume, textures);
   const pixel = new Float64Array(4);
   let peak = -Infinity;
   const visit = (_t, value) => {
@@ -64,17 +52,12 @@ async function peakSampler(viewer, field, volume, textures, spec) {
       sampleOffset: 0.5,
     };
     const peaks = [];
-    for (let y = PEAK_EVERY >> 1; y < spec.height; y += PEAK_EVERY) {
-      for (let x = PEAK_EVERY >> 1; x < spec.width; x += PEAK_EVERY) {
-        viewer.camera.getPickRay(new Cesium.Cartesian2(x + 0.5, y + 0.5), pickRay);
-        ray.origin = [pickRay.origin.x, pickRay.origin.y, pickRay.origin.z];
-        ray.direction = [pickRay.direction.x, pickRay.direction.y, pickRay.direction.z];
-        settings.sampleOffset = config.jitter ? jitterOffset(x, y, spec.height) : 0.5;
-        peak = -Infinity;
-        const samples = CesiumTyphoon.marchRay(ray, layout, source, settings, pixel, visit);
-        peaks.push(samples > 0 && peak > -Infinity ? peak : NaN);
-      }
-    }
+    forEveryPixelRay(viewer.camera, spec.width, spec.height, PEAK_EVERY, (x, y, ray) => {
+      settings.sampleOffset = config.jitter ? jitterOffset(x, y, spec.height) : 0.5;
+      peak = -Infinity;
+      const samples = CesiumTyphoon.marchRay(ray, layout, source, settings, pixel, visit);
+      peaks.push(samples > 0 && peak > -Infinity ? peak : NaN);
+    });
     return Float64Array.from(peaks);
   };
 }
@@ -119,11 +102,10 @@ export async function runVolumeView(spec) {
   const textures = await waitForVolume(viewer, field, volume.variable);
   const peaksOf = await peakSampler(viewer, field, volume, textures, spec);
   const render = () => viewer.render();
+  // One frame first, so that no change of options is timed.
   const timed = async () => {
     render();
-    const runs = [];
-    for (let i = 0; i < spec.repeats; i++) runs.push(await timer.time(render));
-    return { wallMs: median(runs.map((r) => r.wallMs)), gpuMs: median(runs.map((r) => r.gpuMs)) };
+    return timer.median(render, spec.repeats);
   };
   const apply = (options) => {
     for (const [key, value] of Object.entries(options)) volume[key] = value;
@@ -169,8 +151,7 @@ export async function runVolumeView(spec) {
     const truth = config.edges ? referenceEdges : reference;
     results.push({
       config,
-      wallMs: cost.wallMs - empty.wallMs,
-      gpuMs: cost.gpuMs === null || empty.gpuMs === null ? null : cost.gpuMs - empty.gpuMs,
+      ...overEmpty(cost, empty),
       frameWallMs: cost.wallMs,
       rmse: rmse(picture, truth),
       ssim: ssim(picture, truth, spec.width, spec.height),

@@ -6,6 +6,7 @@
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas } from "/test/render/harness/bare-scene.js";
 import { waitForVolume } from "/test/render/volume/setup.js";
+import { layoutOf, pixelRays } from "/test/render/volume/cpu-twin.js";
 
 /** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
 function compare(gpu, cpu) {
@@ -32,30 +33,14 @@ export async function runReference(spec) {
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
   const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.volume }));
   const textures = await waitForVolume(viewer, field, volume.variable);
-  const { level, timeIndex0, timeIndex1, weight, bounds } = textures;
+  const { level, timeIndex0, timeIndex1, weight } = textures;
   const size = [textures.texture0.width, textures.texture0.height, textures.texture0.depth];
   const values0 = await field.loadVolume(volume.variable, timeIndex0, level);
   const values1 = await field.loadVolume(volume.variable, timeIndex1, level);
-  const layout = CesiumTyphoon.createLayout();
+  const layout = layoutOf(viewer, field, volume, textures);
   const scene = viewer.scene;
-  CesiumTyphoon.updateLayout(
-    layout,
-    bounds,
-    size,
-    field.grid.heights,
-    volume.clip,
-    volume.heightExaggeration,
-    scene.verticalExaggeration,
-    scene.verticalExaggerationRelativeHeight,
-  );
-  const camera = viewer.camera;
-  const pickRay = new Cesium.Ray();
-  const rayAt = (x, y, ray) => {
-    camera.getPickRay(new Cesium.Cartesian2(x + 0.5, y + 0.5), pickRay);
-    ray.origin = [pickRay.origin.x, pickRay.origin.y, pickRay.origin.z];
-    ray.direction = [pickRay.direction.x, pickRay.direction.y, pickRay.direction.z];
-    return true;
-  };
+  const rayAt = pixelRays(viewer.camera);
+  const controlLayout = spec.controlClip ? layoutOf(viewer, field, volume, textures, spec.controlClip) : layout;
   const results = {};
   const images = {};
   for (const mode of spec.modes) {
@@ -89,20 +74,6 @@ export async function runReference(spec) {
     );
     // A control that must fail the tolerance: the same mode at the wrong time (the earlier step alone), or, for a
     // case with spec.controlClip, the right time with the box clipped elsewhere.
-    let controlLayout = layout;
-    if (spec.controlClip) {
-      controlLayout = CesiumTyphoon.createLayout();
-      CesiumTyphoon.updateLayout(
-        controlLayout,
-        bounds,
-        size,
-        field.grid.heights,
-        spec.controlClip,
-        volume.heightExaggeration,
-        scene.verticalExaggeration,
-        scene.verticalExaggerationRelativeHeight,
-      );
-    }
     const control = CesiumTyphoon.renderReferenceImage(
       spec.width,
       spec.height,
