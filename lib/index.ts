@@ -4,8 +4,8 @@
  * @packageDocumentation
  */
 export { VERSION } from "./version";
-export { WEBGL2_REQUIRED_MESSAGE, assertWebGL2, isWebGL2Available } from "./cesium/webgl2";
-export { MINIMUM_CESIUM_VERSION } from "./cesium/private";
+export { assertWebGL2, isWebGL2Available, WEBGL2_REQUIRED_MESSAGE } from "./cesium/capabilities";
+export { MINIMUM_CESIUM_VERSION } from "./cesium/capabilities";
 export { TyphoonField } from "./field/TyphoonField";
 export type {
   FieldVariable,

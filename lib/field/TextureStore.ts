@@ -1,6 +1,6 @@
 import { LruCache } from "../data/cache";
 import { tilePlacementInto, type TilePlacement } from "../data/tileGrid";
-import type { Context, Texture3D } from "../cesium/private";
+import type { Context, Texture3D } from "../cesium/types";
 import type { TileStore } from "./TileStore";
 import { createLevelTexture, uploadTile, type TextureFormat } from "./volumeTexture";
 

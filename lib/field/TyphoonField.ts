@@ -1,8 +1,10 @@
 import decodeWorkerSource from "worker-source:../data/decodeWorker";
 import { TileDecoder } from "../data/tileDecoder";
 import { DeveloperError, Event, RuntimeError } from "cesium";
-import { assertSupportedCesium, ContextLimits, type Context } from "../cesium/private";
-import { assertWebGL2 } from "../cesium/webgl2";
+import { assertSupportedCesium } from "../cesium/capabilities";
+import { ContextLimits } from "../cesium/renderer";
+import type { Context } from "../cesium/types";
+import { assertWebGL2 } from "../cesium/capabilities";
 import { DataUsageError, TileDataError } from "../data/errors";
 import type { FetchLike } from "../data/loader";
 import { fitLevelToBudget, selectLevel, tilesInRectangleInto } from "../data/lod";

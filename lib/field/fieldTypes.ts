@@ -1,4 +1,4 @@
-import type { Texture3D } from "../cesium/private";
+import type { Texture3D } from "../cesium/types";
 import type { FetchLike } from "../data/loader";
 import type { VariableRole } from "../data/manifestTypes";
 import type { TimeMode } from "../data/timeline";

@@ -8,8 +8,8 @@ import {
   TextureMagnificationFilter,
   TextureMinificationFilter,
   TextureWrap,
-  type Context,
-} from "../cesium/private";
+} from "../cesium/renderer";
+import type { Context } from "../cesium/types";
 import { HALF_FLOAT_MAX, encodeHalfFloats } from "../data/halfFloat";
 import type { VariableMeta } from "../data/manifestTypes";
 import type { TilePlacement } from "../data/tileGrid";

@@ -9,16 +9,14 @@
  * (resize, resolutionScale).
  */
 import {
+  clampedSampler,
+  createTargetTexture,
   Framebuffer,
   PixelDatatype,
   PixelFormat,
   Texture,
-  clampedSampler,
-  createTargetTexture,
-  type Context,
-  type Framebuffer as FramebufferType,
-  type Texture as TextureType,
-} from "../cesium/private";
+} from "../cesium/renderer";
+import type { Context, Framebuffer as FramebufferType, Texture as TextureType } from "../cesium/types";
 
 /** The colour and depth textures and the framebuffer over them. */
 export class FusionFramebuffer {

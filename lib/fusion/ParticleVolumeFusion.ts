@@ -17,25 +17,26 @@
  * primitive using it is destroyed and remade if another one starts.
  */
 import { BlendingState, BoundingSphere, Color } from "cesium";
+import { createFusionStep, executeDraw } from "../cesium/commands";
+import { copySceneDepth } from "../cesium/gl";
 import {
   ClearCommand,
   DrawCommand,
   Pass,
+  releaseRenderState,
   RenderState,
   ShaderProgram,
   ShaderSource,
-  copySceneDepth,
-  createFusionStep,
-  executeDraw,
-  releaseRenderState,
-  type Context,
-  type DrawCommand as DrawCommandType,
-  type FrameState,
-  type PassState,
-  type RenderState as RenderStateType,
-  type ShaderProgram as ShaderProgramType,
-  type Texture,
-} from "../cesium/private";
+} from "../cesium/renderer";
+import type {
+  Context,
+  DrawCommand as DrawCommandType,
+  FrameState,
+  PassState,
+  RenderState as RenderStateType,
+  ShaderProgram as ShaderProgramType,
+  Texture,
+} from "../cesium/types";
 import fullscreenVertex from "../../glsl/common/fullscreen.vert.glsl";
 import presentFragment from "../../glsl/fusion/present.frag.glsl";
 import { FusionFramebuffer } from "./FusionFramebuffer";

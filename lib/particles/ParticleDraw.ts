@@ -12,22 +12,24 @@ import {
 import {
   Buffer,
   BufferUsage,
+  clampedSampler,
+  createVertexArray,
   DrawCommand,
   Pass,
+  releaseRenderState,
   RenderState,
   ShaderProgram,
   ShaderSource,
   Texture,
-  createVertexArray,
-  releaseRenderState,
-  type Context,
-  type DrawCommand as DrawCommandType,
-  type RenderState as RenderStateType,
-  type ShaderProgram as ShaderProgramType,
-  type Texture as TextureType,
-  type VertexArray,
-  clampedSampler,
-} from "../cesium/private";
+} from "../cesium/renderer";
+import type {
+  Context,
+  DrawCommand as DrawCommandType,
+  RenderState as RenderStateType,
+  ShaderProgram as ShaderProgramType,
+  Texture as TextureType,
+  VertexArray,
+} from "../cesium/types";
 import type { VolumeBounds } from "../field/fieldTypes";
 import drawFrag from "../../glsl/particles/draw.frag.glsl";
 import drawVert from "../../glsl/particles/draw.vert.glsl";

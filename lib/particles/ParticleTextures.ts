@@ -1,13 +1,6 @@
 import { PixelDatatype, PixelFormat, RuntimeError } from "cesium";
-import {
-  ContextLimits,
-  Framebuffer,
-  Texture,
-  type Context,
-  type Framebuffer as FramebufferType,
-  type Texture as TextureType,
-  clampedSampler,
-} from "../cesium/private";
+import { clampedSampler, ContextLimits, Framebuffer, Texture } from "../cesium/renderer";
+import type { Context, Framebuffer as FramebufferType, Texture as TextureType } from "../cesium/types";
 
 /** The message for GPUs that cannot render into float textures. */
 export const COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE =

@@ -1,17 +1,13 @@
 import { BoundingRectangle, Cartesian2, Cartesian4 } from "cesium";
-import {
-  DrawCommand,
-  RenderState,
-  ShaderProgram,
-  ShaderSource,
-  releaseRenderState,
-  type Context,
-  type DrawCommand as DrawCommandType,
-  type RenderState as RenderStateType,
-  type ShaderProgram as ShaderProgramType,
-  type Texture,
-  type Texture3D,
-} from "../cesium/private";
+import { DrawCommand, releaseRenderState, RenderState, ShaderProgram, ShaderSource } from "../cesium/renderer";
+import type {
+  Context,
+  DrawCommand as DrawCommandType,
+  RenderState as RenderStateType,
+  ShaderProgram as ShaderProgramType,
+  Texture,
+  Texture3D,
+} from "../cesium/types";
 import eulerChunk from "../../glsl/particles/euler.chunk.glsl";
 import quadVert from "../../glsl/particles/quad.vert.glsl";
 import randomChunk from "../../glsl/particles/random.chunk.glsl";

@@ -1,15 +1,11 @@
 import { DeveloperError, RuntimeError } from "cesium";
-import {
-  assertSupportedCesium,
-  createOncePerFrameCommand,
-  isContextLost,
-  readFloatTexture,
-  type Context,
-  type FrameState,
-} from "../cesium/private";
+import { assertSupportedCesium } from "../cesium/capabilities";
+import { createOncePerFrameCommand } from "../cesium/commands";
+import { isContextLost, readFloatTexture } from "../cesium/gl";
+import type { Context, FrameState } from "../cesium/types";
 import { drawnHeightMap } from "../fusion/drawnHeight";
 import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
-import { assertWebGL2 } from "../cesium/webgl2";
+import { assertWebGL2 } from "../cesium/capabilities";
 import { toTimeMs } from "../field/fieldTime";
 import type { TyphoonField } from "../field/TyphoonField";
 import { boundsInto, frameWindInto, spawnRectangleInto, windVariablesOf, type FrameWind } from "./fieldWind";
@@ -220,7 +216,7 @@ export class WindParticlePrimitive {
       draws.push(this.passes.queueTrail(textures, this.headSlot));
     }
     this.needsReset = false;
-    fs.commandList.push(this.frameCommand as never);
+    fs.commandList.push(this.frameCommand);
   }
 
   private fillStepParameters(fs: FrameState, step: FrameStep): void {

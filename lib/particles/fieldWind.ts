@@ -1,5 +1,5 @@
 import { DeveloperError } from "cesium";
-import type { Context } from "../cesium/private";
+import type { Context } from "../cesium/types";
 import type { TyphoonField } from "../field/TyphoonField";
 import type { VolumeBounds, VolumeTextures } from "../field/fieldTypes";
 import type { FieldView } from "../field/viewMetrics";

@@ -1,6 +1,8 @@
 import { BoundingSphere, DeveloperError, Intersect, JulianDate, SceneMode, type Camera, type Cartesian2 } from "cesium";
-import { assertSupportedCesium, isContextLost, type FrameState } from "../cesium/private";
-import { assertWebGL2 } from "../cesium/webgl2";
+import { assertSupportedCesium } from "../cesium/capabilities";
+import { isContextLost } from "../cesium/gl";
+import type { FrameState } from "../cesium/types";
+import { assertWebGL2 } from "../cesium/capabilities";
 import { TyphoonField } from "../field/TyphoonField";
 import type { MarchSettings } from "./cpuRayCaster";
 import { drawVolumeLegend, type VolumeLegendOptions } from "./legend";

@@ -14,6 +14,8 @@
  */
 import { BlendingState, BoundingSphere, PrimitiveType } from "cesium";
 import {
+  clampedSampler,
+  createTargetTexture,
   DrawCommand,
   Framebuffer,
   Pass,
@@ -21,13 +23,8 @@ import {
   PixelFormat,
   RenderState,
   Texture,
-  type Context,
-  type FrameState,
-  type RenderState as RenderStateType,
-  type ShaderProgram,
-  clampedSampler,
-  createTargetTexture,
-} from "../cesium/private";
+} from "../cesium/renderer";
+import type { Context, FrameState, RenderState as RenderStateType, ShaderProgram } from "../cesium/types";
 import { TRANSFER_FUNCTION_SIZE } from "./volumeDefaults";
 import { createEdgesProgram, createRaymarchProgram, sameKey, type RaymarchShaderKey } from "./volumeShaders";
 import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";

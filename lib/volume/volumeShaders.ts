@@ -10,7 +10,8 @@ import raymarchFragment from "../../glsl/volume/raymarch.frag.glsl";
 import fullscreenVertex from "../../glsl/common/fullscreen.vert.glsl";
 import fusionSource from "../../glsl/fusion/fusion.glsl";
 import samplingSource from "../../glsl/volume/sampling.glsl";
-import { ShaderProgram, ShaderSource, type Context } from "../cesium/private";
+import { ShaderProgram, ShaderSource } from "../cesium/renderer";
+import type { Context } from "../cesium/types";
 import { WGS84_RADII_M } from "./shellGeometry";
 import {
   HEIGHT_TABLE_SIZE,

@@ -4,7 +4,7 @@
  * uniform maps Cesium reads them through.
  */
 import { Cartesian2, Cartesian3, Cartesian4 } from "cesium";
-import type { Texture, Texture3D } from "../cesium/private";
+import type { Texture, Texture3D } from "../cesium/types";
 import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import { HEIGHT_TABLE_SIZE } from "./volumeDefaults";
 import type { VolumeLayout } from "./volumeLayout";

@@ -1,6 +1,6 @@
 import { BoundingSphere, Cartesian3, DeveloperError, JulianDate, SceneMode } from "cesium";
-import type { DrawCommand, FrameState } from "../../../../lib/cesium/private";
-import { FUSION_PASS } from "../../../../lib/cesium/private";
+import type { DrawCommand, FrameState } from "../../../../lib/cesium/types";
+import { FUSION_PASS } from "../../../../lib/cesium/commands";
 import { drawnHeightMap, DEFAULT_HEIGHT_EXAGGERATION } from "../../../../lib/fusion/drawnHeight";
 import { ParticleVolumeFusion } from "../../../../lib/fusion/ParticleVolumeFusion";
 import { TyphoonField } from "../../../../lib/field/TyphoonField";

@@ -1,11 +1,11 @@
 import { jest } from "@jest/globals";
 import { DeveloperError, JulianDate, SceneMode } from "cesium";
 import { TyphoonField } from "../../../../lib/field/TyphoonField";
-import { WEBGL2_REQUIRED_MESSAGE } from "../../../../lib/cesium/webgl2";
+import { WEBGL2_REQUIRED_MESSAGE } from "../../../../lib/cesium/capabilities";
 import { TyphoonVolumePrimitive } from "../../../../lib/volume/TyphoonVolumePrimitive";
 import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeDefaults";
 import { raymarchDefines, sameKey } from "../../../../lib/volume/volumeShaders";
-import type { FrameState } from "../../../../lib/cesium/private";
+import type { FrameState } from "../../../../lib/cesium/types";
 import { goodManifest, response } from "../support/tileSet";
 
 async function makeField(): Promise<TyphoonField> {
