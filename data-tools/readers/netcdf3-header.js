@@ -2,43 +2,21 @@
 // Parser for the header of NetCDF3 files (classic CDF-1, 64-bit offset CDF-2, 64-bit data CDF-5),
 // following https://docs.unidata.ucar.edu/netcdf-c/current/file_format_specifications.html.
 // netcdfjs 4 is not used here because it rejects 64-bit offsets past 4 GiB, decodes NC_BYTE
-// attributes as unsigned and does not know CDF-5; the grammar is short enough to own.
+// attributes as unsigned and does not know CDF-5; the grammar is short enough to own, and lives in
+// netcdf3-grammar.js, shared with the sample's writer.
+import {
+  NUMRECS_OFFSET_BYTES,
+  NUMRECS_STREAMING,
+  TAG,
+  TYPE_SIZE_BYTES,
+  VERSION,
+  countBytes,
+  offsetBytes,
+  padTo4,
+  typeName,
+} from "./netcdf3-grammar.js";
 
-const TAG_DIMENSION = 10;
-const TAG_VARIABLE = 11;
-const TAG_ATTRIBUTE = 12;
-
-/** nc_type codes of the file format, 1-based. */
-const TYPE_NAMES = /** @type {const} */ ([
-  "byte",
-  "char",
-  "short",
-  "int",
-  "float",
-  "double",
-  "ubyte",
-  "ushort",
-  "uint",
-  "int64",
-  "uint64",
-]);
-
-/** @typedef {typeof TYPE_NAMES[number]} NetCDF3Type */
-
-/** Bytes per element of each NetCDF3 type. */
-export const TYPE_SIZE_BYTES = /** @type {Record<NetCDF3Type, number>} */ ({
-  byte: 1,
-  char: 1,
-  short: 2,
-  int: 4,
-  float: 4,
-  double: 8,
-  ubyte: 1,
-  ushort: 2,
-  uint: 4,
-  int64: 8,
-  uint64: 8,
-});
+/** @typedef {import("./netcdf3-grammar.js").NetCDF3Type} NetCDF3Type */
 
 /** Thrown when the header runs past the bytes read so far; the caller reads more and retries. */
 export class HeaderNeedsMoreBytes extends Error {}
@@ -54,7 +32,7 @@ export class HeaderNeedsMoreBytes extends Error {}
 
 /**
  * @typedef {object} Header3
- * @property {1 | 2 | 5} version
+ * @property {import("./netcdf3-grammar.js").NetCDF3Version} version
  * @property {number | null} recordCount null when the file is being streamed (numrecs = -1)
  * @property {{ name: string, size: number }[]} dimensions size 0 marks the record dimension
  * @property {Record<string, import("./types.js").AttributeValue>} globalAttributes
@@ -65,13 +43,13 @@ export class HeaderNeedsMoreBytes extends Error {}
 class Cursor {
   /**
    * @param {Uint8Array} bytes
-   * @param {1 | 2 | 5} version
+   * @param {import("./netcdf3-grammar.js").NetCDF3Version} version
    */
   constructor(bytes, version) {
     this.view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
     this.bytes = bytes;
     this.version = version;
-    this.offset = 4;
+    this.offset = NUMRECS_OFFSET_BYTES;
   }
 
   /** @param {number} byteCount */
@@ -96,19 +74,19 @@ class Cursor {
 
   /** Element counts and dimension lengths: 32-bit except in CDF-5. */
   count() {
-    return this.version === 5 ? this.int64() : this.int32();
+    return countBytes(this.version) === 8 ? this.int64() : this.int32();
   }
 
   /** Variable offsets: 32-bit only in the classic format. */
   offsetField() {
-    return this.version === 1 ? this.int32() : this.int64();
+    return offsetBytes(this.version) === 4 ? this.int32() : this.int64();
   }
 
   /** @param {number} byteCount */
   take(byteCount) {
     this.need(byteCount);
     const slice = this.bytes.subarray(this.offset, this.offset + byteCount);
-    this.offset += byteCount + ((4 - (byteCount % 4)) % 4);
+    this.offset += padTo4(byteCount);
     return slice;
   }
 
@@ -125,16 +103,9 @@ class Cursor {
 function listLength(cursor, expectedTag, what) {
   const tag = cursor.int32();
   const length = cursor.count();
-  if (tag === 0 && length === 0) return 0;
+  if (tag === TAG.ABSENT && length === 0) return 0;
   if (tag !== expectedTag) throw new Error(`bad tag ${tag} where the ${what} list should start`);
   return length;
-}
-
-/** @param {number} code */
-function typeName(code) {
-  const name = TYPE_NAMES[code - 1];
-  if (name === undefined) throw new Error(`unknown nc_type ${code}`);
-  return name;
 }
 
 /**
@@ -168,7 +139,7 @@ function attributeValue(cursor) {
 function attributeList(cursor) {
   /** @type {Record<string, import("./types.js").AttributeValue>} */
   const attributes = {};
-  const length = listLength(cursor, TAG_ATTRIBUTE, "attribute");
+  const length = listLength(cursor, TAG.ATTRIBUTE, "attribute");
   for (let index = 0; index < length; index++) {
     const name = cursor.name();
     attributes[name] = attributeValue(cursor);
@@ -200,22 +171,30 @@ function variable(cursor) {
  * @throws {Error} with the reason when the header is malformed
  */
 export function parseHeader3(bytes) {
-  const version = bytes[3];
-  if (version !== 1 && version !== 2 && version !== 5) throw new Error(`unknown NetCDF3 version byte ${version}`);
+  const version = bytes[NUMRECS_OFFSET_BYTES - 1];
+  if (version !== VERSION.CLASSIC && version !== VERSION.OFFSET_64BIT && version !== VERSION.DATA_64BIT) {
+    throw new Error(`unknown NetCDF3 version byte ${version}`);
+  }
   const cursor = new Cursor(bytes, version);
   const numrecs = cursor.count();
   const dimensions = [];
-  const dimensionCount = listLength(cursor, TAG_DIMENSION, "dimension");
+  const dimensionCount = listLength(cursor, TAG.DIMENSION, "dimension");
   for (let index = 0; index < dimensionCount; index++) {
     dimensions.push({ name: cursor.name(), size: cursor.count() });
   }
   const globalAttributes = attributeList(cursor);
   const variables = [];
-  const variableCount = listLength(cursor, TAG_VARIABLE, "variable");
+  const variableCount = listLength(cursor, TAG.VARIABLE, "variable");
   for (let index = 0; index < variableCount; index++) variables.push(variable(cursor));
   for (const entry of variables) {
     const bad = entry.dimensionIds.find((id) => id < 0 || id >= dimensions.length);
     if (bad !== undefined) throw new Error(`variable "${entry.name}" uses dimension id ${bad}, which does not exist`);
   }
-  return { version, recordCount: numrecs === -1 ? null : numrecs, dimensions, globalAttributes, variables };
+  return {
+    version,
+    recordCount: numrecs === NUMRECS_STREAMING ? null : numrecs,
+    dimensions,
+    globalAttributes,
+    variables,
+  };
 }

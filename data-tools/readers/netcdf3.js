@@ -4,7 +4,8 @@
 // requested even for files of many gigabytes.
 import { open } from "node:fs/promises";
 import { DataError } from "../errors.js";
-import { HeaderNeedsMoreBytes, TYPE_SIZE_BYTES, parseHeader3 } from "./netcdf3-header.js";
+import { TYPE_SIZE_BYTES, padTo4 } from "./netcdf3-grammar.js";
+import { HeaderNeedsMoreBytes, parseHeader3 } from "./netcdf3-header.js";
 import { ARRAY_TYPES } from "./array-types.js";
 
 /** First header read; grown by doubling for files with very many variables or attributes. */
@@ -49,7 +50,7 @@ async function readHeader(handle, path, fileBytes) {
 function recordStride(layouts) {
   const records = layouts.filter((layout) => layout.isRecord);
   if (records.length === 1) return records[0].blockBytes;
-  return records.reduce((sum, layout) => sum + Math.ceil(layout.blockBytes / 4) * 4, 0);
+  return records.reduce((sum, layout) => sum + padTo4(layout.blockBytes), 0);
 }
 
 /**

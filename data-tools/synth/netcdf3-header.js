@@ -1,8 +1,20 @@
 // @ts-check
 // The byte layout of a NetCDF classic file (Unidata's "NetCDF Classic Format
 // Specification"): the header grammar, where each variable's data begins, and
-// the big-endian encoding of values.
-import { NC_TYPES, checkSchema, isRecordVariable, toTypedArray, valuesPerSlab } from "./netcdf-schema.js";
+// the big-endian encoding of values. The grammar's constants are the reader's
+// (readers/netcdf3-grammar.js), so the files we write are the files we read.
+import {
+  MAGIC,
+  NUMRECS_OFFSET_BYTES,
+  TAG,
+  TYPE_SIZE_BYTES,
+  VERSION,
+  VSIZE_OVERFLOW,
+  offsetBytes,
+  padTo4,
+  typeCode,
+} from "../readers/netcdf3-grammar.js";
+import { checkSchema, isRecordVariable, toTypedArray, valuesPerSlab } from "./netcdf-schema.js";
 
 /**
  * @typedef {import("./netcdf-schema.js").NcSchema} NcSchema
@@ -22,27 +34,8 @@ import { NC_TYPES, checkSchema, isRecordVariable, toTypedArray, valuesPerSlab } 
  * @property {number} beginBytes offset of the data (of record 0 for a record variable)
  */
 
-const NC_DIMENSION = 0x0a;
-const NC_VARIABLE = 0x0b;
-const NC_ATTRIBUTE = 0x0c;
+/** The classic format's begin offsets are signed 32-bit. */
 const MAX_INT32 = 2 ** 31 - 1;
-/** vsize is an unsigned 32-bit field; larger variables record 2³²−1 and readers compute the size. */
-const MAX_VSIZE = 2 ** 32 - 4;
-const VSIZE_OVERFLOW = 2 ** 32 - 1;
-
-/** Bytes per value, indexed like NC_TYPES. */
-const TYPE_BYTES = [1, 1, 2, 4, 4, 8];
-
-/**
- * Bytes per value of a NetCDF type.
- * @param {NcType} type
- */
-function typeSize(type) {
-  return TYPE_BYTES[NC_TYPES.indexOf(type)];
-}
-
-/** @param {number} bytes */
-const padTo4 = (bytes) => (bytes + 3) & ~3;
 
 /**
  * Encodes `count` values of a type big-endian, unpadded.
@@ -106,7 +99,7 @@ class HeaderBuilder {
   /** @param {NcAttribute[] | undefined} attributes */
   attributes(attributes) {
     if (!attributes || attributes.length === 0) return this.absent();
-    this.int32(NC_ATTRIBUTE);
+    this.int32(TAG.ATTRIBUTE);
     this.int32(attributes.length);
     for (const attribute of attributes) {
       const { type, value } = attribute;
@@ -114,13 +107,13 @@ class HeaderBuilder {
       const count = typeof data === "string" ? Buffer.byteLength(data, "utf8") : data.length;
       const bytes = encodeValues(type, data, count, attribute.name);
       this.name(attribute.name);
-      this.int32(NC_TYPES.indexOf(type) + 1);
+      this.int32(typeCode(type));
       this.int32(count);
       this.push(Buffer.concat([bytes], padTo4(bytes.length)));
     }
   }
   absent() {
-    this.int32(0);
+    this.int32(TAG.ABSENT);
     this.int32(0);
   }
 }
@@ -139,9 +132,9 @@ function layOut(schema, headerBytes) {
   /** @type {(VariableLayout & { vsize: number })[]} */
   const layout = schema.variables.map((variable) => {
     const valueCount = valuesPerSlab(schema, variable);
-    const vsize = padTo4(valueCount * typeSize(variable.type));
+    const vsize = padTo4(valueCount * TYPE_SIZE_BYTES[variable.type]);
     const isRecord = recordVariables.includes(variable);
-    const slabBytes = isRecord && recordVariables.length === 1 ? valueCount * typeSize(variable.type) : vsize;
+    const slabBytes = isRecord && recordVariables.length === 1 ? valueCount * TYPE_SIZE_BYTES[variable.type] : vsize;
     return { name: variable.name, type: variable.type, isRecord, valueCount, slabBytes, vsize, beginBytes: 0 };
   });
   for (const entry of layout.filter((candidate) => !candidate.isRecord)) {
@@ -165,32 +158,33 @@ function layOut(schema, headerBytes) {
  */
 export function encodeHeader(schema, format) {
   checkSchema(schema);
-  const wide = format === "64bit-offset";
-  if (!wide && format !== "classic") throw new Error(`unknown NetCDF3 format ${format}`);
+  if (format !== "classic" && format !== "64bit-offset") throw new Error(`unknown NetCDF3 format ${format}`);
+  const version = format === "classic" ? VERSION.CLASSIC : VERSION.OFFSET_64BIT;
   // Every field has a fixed width, so the header's length does not depend on the offsets in it.
-  const sizing = buildHeader(schema, wide, null);
+  const sizing = buildHeader(schema, version, null);
   const { layout, recordSizeBytes } = layOut(schema, sizing.length);
   for (const entry of layout) {
-    if (!wide && entry.beginBytes > MAX_INT32) {
+    if (offsetBytes(version) === 4 && entry.beginBytes > MAX_INT32) {
       throw new RangeError(`${entry.name} starts past 2 GiB, beyond NetCDF3 classic; use the 64-bit offset format`);
     }
   }
-  const builder = buildHeader(schema, wide, layout);
-  return { bytes: Buffer.concat(builder.chunks), layout, recordSizeBytes, numrecsOffset: 4 };
+  const builder = buildHeader(schema, version, layout);
+  return { bytes: Buffer.concat(builder.chunks), layout, recordSizeBytes, numrecsOffset: NUMRECS_OFFSET_BYTES };
 }
 
 /**
  * @param {NcSchema} schema
- * @param {boolean} wide 64-bit offsets
+ * @param {1 | 2} version CDF-1 or CDF-2
  * @param {(VariableLayout & { vsize: number })[] | null} layout null while sizing
  */
-function buildHeader(schema, wide, layout) {
+function buildHeader(schema, version, layout) {
   const builder = new HeaderBuilder();
-  builder.push(Buffer.from([0x43, 0x44, 0x46, wide ? 2 : 1]));
+  builder.push(Buffer.from([...MAGIC, version]));
+  // numrecs: 0 until the writer patches it on close.
   builder.int32(0);
   if (schema.dimensions.length === 0) builder.absent();
   else {
-    builder.int32(NC_DIMENSION);
+    builder.int32(TAG.DIMENSION);
     builder.int32(schema.dimensions.length);
     for (const dimension of schema.dimensions) {
       builder.name(dimension.name);
@@ -200,7 +194,7 @@ function buildHeader(schema, wide, layout) {
   builder.attributes(schema.attributes);
   if (schema.variables.length === 0) builder.absent();
   else {
-    builder.int32(NC_VARIABLE);
+    builder.int32(TAG.VARIABLE);
     builder.int32(schema.variables.length);
     schema.variables.forEach((variable, index) => {
       builder.name(variable.name);
@@ -209,10 +203,11 @@ function buildHeader(schema, wide, layout) {
         builder.int32(schema.dimensions.findIndex((dimension) => dimension.name === name));
       }
       builder.attributes(variable.attributes);
-      builder.int32(NC_TYPES.indexOf(variable.type) + 1);
+      builder.int32(typeCode(variable.type));
       const entry = layout?.[index];
-      builder.uint32(entry && entry.vsize > MAX_VSIZE ? VSIZE_OVERFLOW : (entry?.vsize ?? 0));
-      if (wide) builder.int64(entry?.beginBytes ?? 0);
+      // vsize is a multiple of 4, so every vsize past the field's range becomes VSIZE_OVERFLOW.
+      builder.uint32(Math.min(entry?.vsize ?? 0, VSIZE_OVERFLOW));
+      if (offsetBytes(version) === 8) builder.int64(entry?.beginBytes ?? 0);
       else builder.int32(entry?.beginBytes ?? 0);
     });
   }
