@@ -1,6 +1,7 @@
 // @ts-check
 // Flag parsing shared by every subcommand: --name value, --name=value, boolean
-// --flag, and positional arguments. Unknown flags are a UsageError.
+// --flag, and positional arguments. Unknown flags are a UsageError. The flags
+// several subcommands take are declared here, once, so every --help words them alike.
 import { UsageError } from "../errors.js";
 
 /**
@@ -8,12 +9,33 @@ import { UsageError } from "../errors.js";
  */
 
 /**
- * @param {string[]} argv arguments after the subcommand name
+ * Flags that mean the same wherever they appear. `help` is added to every subcommand by parseArgs and formatHelp;
+ * a subcommand that writes to --out lists `force: SHARED_FLAGS.force` among its own flags.
+ */
+export const SHARED_FLAGS = Object.freeze({
+  /** @type {FlagSpec} */
+  force: { type: "boolean", description: "replace --out if it exists" },
+  /** @type {FlagSpec} */
+  help: { type: "boolean", description: "print this help" },
+});
+
+/**
+ * A subcommand's flags with the shared --help last.
  * @param {Record<string, FlagSpec>} flags
+ * @returns {Record<string, FlagSpec>}
+ */
+const withHelp = (flags) => ({ ...flags, help: SHARED_FLAGS.help });
+
+/**
+ * Parses a subcommand's arguments; `values.help` is true when --help was given.
+ * @param {string[]} argv arguments after the subcommand name
+ * @param {Record<string, FlagSpec>} ownFlags the subcommand's flags, without --help
  * @param {string} command for messages
  * @returns {{ positional: string[], values: Record<string, any> }}
+ * @throws {UsageError} for an unknown flag, a missing value or a number that is not one
  */
-export function parseArgs(argv, flags, command) {
+export function parseArgs(argv, ownFlags, command) {
+  const flags = withHelp(ownFlags);
   /** @type {Record<string, any>} */
   const values = {};
   for (const [name, spec] of Object.entries(flags)) {
@@ -61,16 +83,23 @@ export function parseArgs(argv, flags, command) {
 }
 
 /**
- * The help text of a subcommand.
- * @param {string} usage
+ * One line per flag: the flag, its value's name, the description and the default.
  * @param {Record<string, FlagSpec>} flags
+ * @returns {string[]}
  */
-export function formatHelp(usage, flags) {
-  const lines = [`usage: ${usage}`, "", "options:"];
-  for (const [name, spec] of Object.entries(flags)) {
+export function formatFlagLines(flags) {
+  return Object.entries(flags).map(([name, spec]) => {
     const value = spec.type === "boolean" ? "" : ` ${spec.valueName ?? spec.type.toUpperCase()}`;
     const fallback = spec.default !== undefined && spec.type !== "boolean" ? ` (default ${spec.default})` : "";
-    lines.push(`  --${name}${value}`.padEnd(30) + spec.description + fallback);
-  }
-  return lines.join("\n");
+    return `  --${name}${value}`.padEnd(30) + spec.description + fallback;
+  });
+}
+
+/**
+ * The help text of a subcommand, --help included.
+ * @param {string} usage
+ * @param {Record<string, FlagSpec>} ownFlags the subcommand's flags, as given to parseArgs
+ */
+export function formatHelp(usage, ownFlags) {
+  return [`usage: ${usage}`, "", "options:", ...formatFlagLines(withHelp(ownFlags))].join("\n");
 }

@@ -10,7 +10,7 @@ import { parseBbox, parseLevels, parseSelect, parseTimeRange, parseVars } from "
 import { openNetCDF } from "../readers/open.js";
 import { detectRoles } from "../readers/roles.js";
 import { writeTileSet } from "../tiles/writer.js";
-import { formatHelp, parseArgs } from "./args.js";
+import { SHARED_FLAGS, formatHelp, parseArgs } from "./args.js";
 import { createProgress } from "./progress.js";
 
 const USAGE = "typhoon-tiles build FILE... --out DIR [options]";
@@ -18,7 +18,7 @@ const USAGE = "typhoon-tiles build FILE... --out DIR [options]";
 /** @type {Record<string, import("./args.js").FlagSpec>} */
 const FLAGS = {
   out: { type: "string", valueName: "DIR", description: "tile set folder to write (required)" },
-  force: { type: "boolean", description: "replace DIR if it exists" },
+  force: SHARED_FLAGS.force,
   bbox: { type: "string", valueName: "W,S,E,N", description: "crop, degrees; W > E crosses 180° (170,0,-170,30)" },
   time: { type: "string", valueName: "START/END", description: "ISO UTC time range, inclusive" },
   levels: {
@@ -37,7 +37,6 @@ const FLAGS = {
   w: { type: "string", valueName: "NAME", description: "the vertical velocity, m s-1 or omega Pa s-1" },
   speed: { type: "string", valueName: "NAME", description: "the wind speed (default: detected, else hypot(u, v))" },
   z: { type: "string", valueName: "NAME", description: "geopotential or its height, for level heights" },
-  help: { type: "boolean", description: "print this help" },
 };
 
 /**

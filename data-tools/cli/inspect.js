@@ -9,7 +9,6 @@ import { formatHelp, parseArgs } from "./args.js";
 /** @type {Record<string, import("./args.js").FlagSpec>} */
 const FLAGS = {
   json: { type: "boolean", description: "print one JSON document: an array with one object per file" },
-  help: { type: "boolean", description: "show this help" },
 };
 
 const USAGE = "typhoon-tiles inspect FILE... [--json]";

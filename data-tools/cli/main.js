@@ -3,6 +3,7 @@
 // dispatches and turns expected failures into one line and an exit code.
 import { readFileSync } from "node:fs";
 import { DataError, UsageError } from "../errors.js";
+import { SHARED_FLAGS, formatFlagLines } from "./args.js";
 
 /**
  * @typedef {{ summary: string, run: (argv: string[]) => Promise<void> }} Command
@@ -21,6 +22,12 @@ const COMMANDS = /** @type {Record<string, { summary: string, load: () => Promis
   },
 });
 
+/** The tool's own flags, given instead of a command; -h and -v are their short forms. */
+const TOOL_FLAGS = /** @type {Record<string, import("./args.js").FlagSpec>} */ ({
+  help: SHARED_FLAGS.help,
+  version: { type: "boolean", description: "print the version" },
+});
+
 function version() {
   const pkg = JSON.parse(readFileSync(new URL("../../package.json", import.meta.url), "utf8"));
   return String(pkg.version);
@@ -29,6 +36,7 @@ function version() {
 function usage() {
   const lines = ["usage: typhoon-tiles <command> [options]", "", "commands:"];
   for (const [name, command] of Object.entries(COMMANDS)) lines.push(`  ${name.padEnd(10)}${command.summary}`);
+  lines.push("", "options:", ...formatFlagLines(TOOL_FLAGS));
   lines.push("", "Run `typhoon-tiles <command> --help` for the options of one command.");
   return lines.join("\n");
 }

@@ -5,7 +5,7 @@ import { existsSync, statSync } from "node:fs";
 import { dirname } from "node:path";
 import { UsageError } from "../errors.js";
 import { SAMPLE_DEFAULTS, writeSample } from "../synth/sample.js";
-import { formatHelp, parseArgs } from "./args.js";
+import { SHARED_FLAGS, formatHelp, parseArgs } from "./args.js";
 
 const COMMAND = "synth";
 const FORMATS = /** @type {const} */ (["netcdf3", "netcdf3-64bit", "netcdf4"]);
@@ -53,8 +53,7 @@ const FLAGS = {
   },
   step: { type: "number", description: "hours between times", valueName: "HOURS", default: SAMPLE_DEFAULTS.stepHours },
   format: { type: "string", description: FORMATS.join(" | "), valueName: "FORMAT", default: SAMPLE_DEFAULTS.format },
-  force: { type: "boolean", description: "overwrite FILE.nc if it exists" },
-  help: { type: "boolean", description: "show this help" },
+  force: SHARED_FLAGS.force,
 };
 
 /** @param {string} message */
