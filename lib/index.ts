@@ -48,6 +48,7 @@ export type {
 } from "./volume/volumeDefaults";
 export type { VolumePickResult } from "./volume/volumePick";
 export { drawVolumeLegend, type VolumeLegendOptions } from "./volume/legend";
+export { formatUnits } from "./legend/formatUnits";
 export { buildTransferFunction } from "./volume/transferFunction";
 export {
   renderReferenceImage,

@@ -11,7 +11,7 @@ export function showLegends(layers) {
     CesiumTyphoon.createSpeedLegend(layers.particles.options.colorRamp, {
       widthPx: 220,
       heightPx: 30,
-      // The data's own units, as the volume's legend and the readout print them.
+      // The data's own units; both legends format them for people (m s**-1 reads m s⁻¹).
       units: layers.particles.field.variables.u.units,
     }),
   );

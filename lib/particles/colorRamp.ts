@@ -1,4 +1,6 @@
 import { Color, DeveloperError } from "cesium";
+import { formatUnits } from "../legend/formatUnits";
+import { drawTickLabels } from "../legend/tickLabels";
 import type { SpeedColorStop } from "./particleOptions";
 
 /** Texels of the ramp texture the draw pass reads (speed → colour). */
@@ -54,9 +56,12 @@ export interface SpeedLegendOptions {
   readonly widthPx?: number;
   /** CSS pixels, bar and labels. Default 40. */
   readonly heightPx?: number;
-  /** Ticks to label, m/s. Default: the stops' speeds. */
+  /**
+   * Ticks to mark, m/s; a tick whose label would touch another label is marked without one. Default: the stops'
+   * speeds.
+   */
   readonly ticksMps?: readonly number[];
-  /** Text after the numbers. Default "m/s". */
+  /** Units after the last number, formatted by {@link formatUnits} ("m s**-1" reads "m s⁻¹"). Default "m/s". */
   readonly units?: string;
   /** The document to make the canvas in. Default the page's. */
   readonly document?: Document;
@@ -65,6 +70,8 @@ export interface SpeedLegendOptions {
 /**
  * A legend for a speed colour ramp: a canvas with the ramp as a horizontal bar and labelled ticks, to put in
  * the page next to the Viewer (it matches the particles' colours exactly: it is drawn from the same texels).
+ * Labels are measured in the canvas's font and never touch each other or the units, at any width: labels that
+ * would are left out (the ends are kept, the units follow the last number).
  *
  * @example
  * document.body.append(createSpeedLegend(PARTICLE_DEFAULTS.colorRamp));
@@ -92,13 +99,11 @@ export function createSpeedLegend(
   context.fillStyle = "#ffffff";
   context.font = `${Math.max(8, height - barHeight - 4)}px sans-serif`;
   context.textBaseline = "top";
-  const ticks = options.ticksMps ?? stops.map((s) => s.speedMps);
-  ticks.forEach((tick, i) => {
-    const x = ((tick - minimumMps) / (maximumMps - minimumMps)) * (width - 1);
-    context.textAlign = i === 0 ? "left" : i === ticks.length - 1 ? "right" : "center";
-    const label = i === ticks.length - 1 ? `${tick} ${options.units ?? "m/s"}` : `${tick}`;
-    context.fillRect(Math.round(x), barHeight, 1, 3);
-    context.fillText(label, x, barHeight + 3);
-  });
+  const ticks = (options.ticksMps ?? stops.map((s) => s.speedMps)).map((tick) => ({
+    xPx: ((tick - minimumMps) / (maximumMps - minimumMps)) * (width - 1),
+    text: `${tick}`,
+  }));
+  for (const tick of ticks) context.fillRect(Math.round(tick.xPx), barHeight, 1, 3);
+  drawTickLabels(context, ticks, formatUnits(options.units ?? "m/s"), width, barHeight + 3);
   return canvas;
 }

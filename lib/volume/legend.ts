@@ -3,6 +3,8 @@
  * range, the opacity curve over it, and labelled ticks with the units.
  */
 import { DeveloperError } from "cesium";
+import { formatUnits } from "../legend/formatUnits";
+import { drawTickLabels } from "../legend/tickLabels";
 import { TRANSFER_FUNCTION_SIZE } from "./volumeDefaults";
 
 /** Options of {@link drawVolumeLegend}. */
@@ -11,9 +13,9 @@ export interface VolumeLegendOptions {
   readonly table: Uint8Array;
   /** [min, max] in `units`. */
   readonly valueRange: readonly [number, number];
-  /** Shown after the numbers, e.g. "m s-1". */
+  /** Shown after the last number, formatted by {@link formatUnits} ("m s-1" reads "m s⁻¹"). */
   readonly units: string;
-  /** Number of labelled ticks (≥ 2). Default 5. */
+  /** Number of ticks to label (≥ 2), evenly spaced; labels that would touch another are left out. Default 5. */
   readonly ticks?: number;
   /** CSS font. Default "11px sans-serif". */
   readonly font?: string;
@@ -23,7 +25,8 @@ export interface VolumeLegendOptions {
 
 /**
  * Draws the legend into `canvas` (its current size): the ramp as a bar in its upper part, the opacity curve as a
- * white line over it, tick labels below. Returns the canvas.
+ * white line over it, tick labels below, measured in the font so that they never touch each other or the units at
+ * any width. Returns the canvas.
  *
  * @example drawVolumeLegend(document.createElement("canvas"), { table: volume.transferFunctionTable, valueRange: volume.valueRange, units: "m s-1" })
  * Performance: O(canvas width); draws on the CPU.
@@ -61,13 +64,11 @@ export function drawVolumeLegend(canvas: HTMLCanvasElement, options: VolumeLegen
   ctx.fillStyle = options.textColor ?? "#fff";
   ctx.font = options.font ?? "11px sans-serif";
   ctx.textBaseline = "top";
-  for (let t = 0; t < ticks; t++) {
+  const labels = Array.from({ length: ticks }, (_, t) => {
     const f = t / (ticks - 1);
-    const value = valueRange[0] + (valueRange[1] - valueRange[0]) * f;
-    ctx.textAlign = t === 0 ? "left" : t === ticks - 1 ? "right" : "center";
-    const label = t === ticks - 1 ? `${formatTick(value)} ${units}` : formatTick(value);
-    ctx.fillText(label, margin + f * (barWidth - 1), barHeight + 3);
-  }
+    return { xPx: margin + f * (barWidth - 1), text: formatTick(valueRange[0] + (valueRange[1] - valueRange[0]) * f) };
+  });
+  drawTickLabels(ctx, labels, formatUnits(units), width, barHeight + 3);
   return canvas;
 }
 

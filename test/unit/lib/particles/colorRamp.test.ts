@@ -1,5 +1,7 @@
-// The speed ramp texture: stops sampled linearly between, clamped outside, CSS colours parsed.
-import { RAMP_TEXELS, rampToRgba } from "../../../../lib/particles/colorRamp";
+// The speed ramp texture: stops sampled linearly between, clamped outside, CSS colours parsed; and its legend.
+import { createSpeedLegend, RAMP_TEXELS, rampToRgba } from "../../../../lib/particles/colorRamp";
+import { PARTICLE_DEFAULTS } from "../../../../lib/particles/particleOptions";
+import { CHAR_PX, fakeCanvas, smallestGapPx } from "../legend/fake-canvas";
 
 test("two stops give a linear ramp from the first colour to the last over their speed range", () => {
   const rgba = new Uint8Array(RAMP_TEXELS * 4);
@@ -39,4 +41,32 @@ test("a colour that is not CSS is refused naming the stop", () => {
   expect(() => rampToRgba([{ speedMps: 0, color: "not-a-colour" }], new Uint8Array(RAMP_TEXELS * 4))).toThrow(
     /colorRamp\[0\]\.color must be a CSS colour, got "not-a-colour"/,
   );
+});
+
+describe("createSpeedLegend", () => {
+  const legendAt = (widthPx: number, units?: string) => {
+    const fake = fakeCanvas();
+    createSpeedLegend(PARTICLE_DEFAULTS.colorRamp, { widthPx, heightPx: 30, units, document: fake.document });
+    return fake.texts;
+  };
+
+  test("the units are formatted for people, once, after the last number; 45 no longer runs into them", () => {
+    const texts = legendAt(220, "m s**-1");
+    expect(texts.map((drawn) => drawn.text)).toEqual(["0", "10", "20", "30", "60 m s⁻¹"]);
+    expect(legendAt(220).at(-1)?.text).toBe("60 m s⁻¹");
+  });
+
+  test("at every width from 40 to 400 px the labels stay apart and inside the canvas", () => {
+    for (let widthPx = 40; widthPx <= 400; widthPx++) {
+      const texts = legendAt(widthPx, "m s**-1");
+      expect(smallestGapPx(texts)).toBeGreaterThanOrEqual(CHAR_PX);
+      for (const drawn of texts) {
+        expect(drawn.leftPx).toBeGreaterThanOrEqual(0);
+        // A label wider than the canvas (the units at 40 px) starts at its left edge.
+        if (drawn.rightPx - drawn.leftPx <= widthPx) expect(drawn.rightPx).toBeLessThanOrEqual(widthPx);
+      }
+      expect(texts.filter((drawn) => drawn.text.includes("m s⁻¹"))).toHaveLength(1);
+      expect(texts.at(-1)?.text).toBe("60 m s⁻¹");
+    }
+  });
 });
