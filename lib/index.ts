@@ -16,7 +16,8 @@ export type {
   VolumeBounds,
   VolumeTextures,
 } from "./field/fieldTypes";
-export { FIELD_DEFAULTS } from "./field/fieldTypes";
+export { FIELD_DEFAULTS, FIELD_OPTIONS } from "./field/fieldOptions";
+export type { ResolvedFieldOptions } from "./field/fieldOptions";
 export type { FieldTime } from "./field/fieldTime";
 export type { FetchLike, ResponseLike } from "./data/loader";
 export type { TimeMode } from "./data/timeline";
@@ -36,15 +37,19 @@ export type {
   VerticalAxis,
 } from "./data/manifestTypes";
 export { TyphoonVolumePrimitive } from "./volume/TyphoonVolumePrimitive";
-export { VOLUME_DEFAULTS, INTERPOLATION_CODES } from "./volume/volumeDefaults";
+export { INTERPOLATION_CODES } from "./volume/volumeDefaults";
+export { VOLUME_DEFAULTS, VOLUME_OPTIONS } from "./volume/volumeOptions";
+export type { VolumeOptionContext } from "./volume/volumeOptions";
 export type {
   ClipBounds,
   ColorStop,
   EdgeOptions,
   InterpolationMode,
   OpacityStop,
+  ResolvedVolumeOptions,
   SilhouetteOptions,
   TyphoonVolumeOptions,
+  VolumeOptionValues,
 } from "./volume/volumeDefaults";
 export type { VolumePickResult } from "./volume/volumePick";
 export { drawVolumeLegend, type VolumeLegendOptions } from "./volume/legend";
@@ -64,10 +69,16 @@ export { createLayout, updateLayout, type VolumeLayout } from "./volume/volumeLa
 export type { Ray, ShellBox } from "./volume/shellGeometry";
 export { ParticleVolumeFusion } from "./fusion/ParticleVolumeFusion";
 export type { FusedVolume, FusionResourceCounts } from "./fusion/ParticleVolumeFusion";
-export { DEFAULT_HEIGHT_EXAGGERATION } from "./fusion/drawnHeight";
+export { DEFAULT_HEIGHT_EXAGGERATION, HEIGHT_EXAGGERATION_OPTION } from "./geometry/drawnHeight";
+export type { OptionSpec, OptionTable, RangeEnds } from "./options/optionTable";
 export { WindParticlePrimitive } from "./particles/WindParticlePrimitive";
 export type { ParticleSnapshot } from "./particles/WindParticlePrimitive";
-export { PARTICLE_DEFAULTS, PARTICLE_INTEGRATORS, PARTICLE_LIMITS } from "./particles/particleOptions";
+export {
+  PARTICLE_DEFAULTS,
+  PARTICLE_INTEGRATORS,
+  PARTICLE_LIMITS,
+  PARTICLE_OPTIONS,
+} from "./particles/particleOptions";
 export type {
   ParticleIntegrator,
   ResolvedParticleOptions,

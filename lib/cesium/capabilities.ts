@@ -1,8 +1,8 @@
 /**
- * What the page must have: WebGL2 (3D textures, GLSL ES 3.00) and a CesiumJS at least MINIMUM_CESIUM_VERSION.
- * Primitives check both once per context, not every frame.
+ * What the page must have: WebGL2 (3D textures, GLSL ES 3.00) and a CesiumJS at least MINIMUM_CESIUM_VERSION,
+ * checked once per context (assertCapabilities), and the one scene mode the layers draw in today (SceneModeGate).
  */
-import { DeveloperError, RuntimeError } from "cesium";
+import { DeveloperError, RuntimeError, SceneMode } from "cesium";
 import { privateCesium, Texture3D } from "./renderer";
 import type { Context } from "./types";
 
@@ -38,6 +38,50 @@ export const WEBGL2_REQUIRED_MESSAGE =
 export function assertWebGL2(context: Context, who: string): void {
   if (!context.webgl2) {
     throw new DeveloperError(`${who}: ${WEBGL2_REQUIRED_MESSAGE}`);
+  }
+}
+
+const checkedContexts = new WeakSet<Context>();
+
+/**
+ * {@link assertWebGL2} and {@link assertSupportedCesium} once per context for the whole library: the first caller on a
+ * context pays the check, every later frame and every other primitive or field on it only a WeakSet lookup. A context
+ * that failed is not remembered, so the next caller fails too, naming itself.
+ */
+export function assertCapabilities(context: Context, who: string): void {
+  if (checkedContexts.has(context)) return;
+  assertWebGL2(context, who);
+  assertSupportedCesium(who);
+  checkedContexts.add(context);
+}
+
+const MODE_NAMES: Readonly<Record<number, string>> = {
+  [SceneMode.MORPHING]: "a scene-mode morph",
+  [SceneMode.COLUMBUS_VIEW]: "Columbus view",
+  [SceneMode.SCENE2D]: "2D",
+};
+
+/**
+ * The scene-mode policy of every layer, for now (docs/contributing.md): only `SceneMode.SCENE3D` is drawn. In any
+ * other mode (2D, Columbus view, a morph) a primitive pushes no command and asks the field for nothing, warns once
+ * per instance on the console, and never throws. The 2D/Columbus issue replaces the warning with drawing.
+ */
+export class SceneModeGate {
+  private warned = false;
+
+  constructor(private readonly who: string) {}
+
+  /** True in 3D; otherwise false, with one console warning over this gate's life. */
+  draws(mode: SceneMode): boolean {
+    if (mode === SceneMode.SCENE3D) return true;
+    if (!this.warned) {
+      this.warned = true;
+      console.warn(
+        `${this.who}: ${MODE_NAMES[mode] ?? `scene mode ${String(mode)}`} is not drawn yet; this layer draws in 3D ` +
+          "only and shows again when the scene is back in 3D.",
+      );
+    }
+    return false;
   }
 }
 

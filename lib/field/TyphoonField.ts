@@ -1,28 +1,19 @@
 import decodeWorkerSource from "worker-source:../data/decodeWorker";
 import { TileDecoder } from "../data/tileDecoder";
 import { DeveloperError, Event, RuntimeError } from "cesium";
-import { assertSupportedCesium } from "../cesium/capabilities";
+import { assertCapabilities } from "../cesium/capabilities";
 import { ContextLimits } from "../cesium/renderer";
 import type { Context } from "../cesium/types";
-import { assertWebGL2 } from "../cesium/capabilities";
-import { DataUsageError, TileDataError } from "../data/errors";
 import type { FetchLike } from "../data/loader";
 import { fitLevelToBudget, selectLevel, tilesInRectangleInto } from "../data/lod";
-import { parseManifest } from "../data/manifest";
 import type { Grid, Manifest } from "../data/manifestTypes";
-import { blendTimes } from "../data/sampler";
-import { bracketTimeInto, timesToMs, type TimeBracket, type TimeMode } from "../data/timeline";
-import { resolveAbsoluteUrl } from "../data/tileUrl";
-import {
-  FIELD_DEFAULTS,
-  type FieldVariable,
-  type TyphoonFieldError,
-  type TyphoonFieldOptions,
-  type VolumeBounds,
-  type VolumeTextures,
-} from "./fieldTypes";
+import { bracketTimeInto, timesToMs, type TimeBracket } from "../data/timeline";
+import type { FieldVariable, TyphoonFieldError, TyphoonFieldOptions, VolumeBounds, VolumeTextures } from "./fieldTypes";
+import { fetchManifest } from "./fieldManifest";
+import { FIELD_DEFAULTS, resolveFieldOptions, type ResolvedFieldOptions } from "./fieldOptions";
+import { prepareSampleTiles, sampleTiles, type SampledTimes } from "./fieldSampling";
 import { toTimeMs, type FieldTime } from "./fieldTime";
-import { loadLevelVolume, loadTilesNear } from "./fieldLoads";
+import { loadLevelVolume } from "./fieldLoads";
 import { TextureStore, type LevelTexture } from "./TextureStore";
 import { TileStore, type TileFailure } from "./TileStore";
 import { metresPerPixelOf, viewRectangleDegreesOf, type FieldView } from "./viewMetrics";
@@ -66,7 +57,9 @@ export class TyphoonField {
   /** The validated manifest. */
   readonly manifest: Manifest;
 
-  private readonly options: Required<Omit<TyphoonFieldOptions, "fetch" | "decodeWorkers" | "decodeWorkerMinimumBytes">>;
+  /** The options in effect, resolved against FIELD_OPTIONS before the manifest was fetched. */
+  private readonly options: ResolvedFieldOptions;
+  private readonly sampledTimes: SampledTimes;
   private readonly tiles: TileStore;
   private readonly textures: TextureStore;
   private readonly variableIndex = new Map<string, number>();
@@ -76,20 +69,16 @@ export class TyphoonField {
   private readonly bounds: VolumeBounds[];
   private destroyed = false;
 
-  private constructor(manifest: Manifest, manifestUrl: string, fetch: FetchLike, options: TyphoonFieldOptions) {
+  private constructor(manifest: Manifest, manifestUrl: string, fetch: FetchLike, options: ResolvedFieldOptions) {
     this.manifest = manifest;
     this.grid = manifest.grid;
     this.times = manifest.times;
     this.timesMs = timesToMs(manifest.times);
-    this.options = {
-      gpuMemoryBudgetBytes: options.gpuMemoryBudgetBytes ?? FIELD_DEFAULTS.gpuMemoryBudgetBytes,
-      cpuMemoryBudgetBytes: options.cpuMemoryBudgetBytes ?? FIELD_DEFAULTS.cpuMemoryBudgetBytes,
-      timeMode: options.timeMode ?? FIELD_DEFAULTS.timeMode,
-      allowCrossOriginTiles: options.allowCrossOriginTiles ?? FIELD_DEFAULTS.allowCrossOriginTiles,
-      maximumScreenSpaceError: options.maximumScreenSpaceError ?? FIELD_DEFAULTS.maximumScreenSpaceError,
-      preferFloatTextures: options.preferFloatTextures ?? FIELD_DEFAULTS.preferFloatTextures,
-      tileTimeoutMs: options.tileTimeoutMs ?? FIELD_DEFAULTS.tileTimeoutMs,
-      tileRetryDelayMs: options.tileRetryDelayMs ?? FIELD_DEFAULTS.tileRetryDelayMs,
+    this.options = options;
+    this.sampledTimes = {
+      timesMs: this.timesMs,
+      timeMode: options.timeMode,
+      levelCount: manifest.tiles.levels.length,
     };
     const variables: Record<string, FieldVariable> = {};
     for (const [name, v] of Object.entries(manifest.variables)) {
@@ -151,26 +140,9 @@ export class TyphoonField {
         `TyphoonField.fromUrl: options.fetch must be a function (there is no global fetch), got ${typeof fetch}.`,
       );
     }
-    checkOptions(options);
-    try {
-      const manifestUrl = resolveAbsoluteUrl(url, "TyphoonField.fromUrl: url").href;
-      let response;
-      try {
-        response = await fetch(manifestUrl, { signal: new AbortController().signal });
-      } catch (error) {
-        throw new TileDataError(
-          `${manifestUrl}: the manifest could not be fetched (${(error as Error).message}).`,
-          manifestUrl,
-        );
-      }
-      if (!response.ok)
-        throw new TileDataError(`${manifestUrl}: HTTP ${response.status} ${response.statusText}.`, manifestUrl);
-      const text = new TextDecoder().decode(await response.arrayBuffer());
-      const manifest = parseManifest(text, manifestUrl, { allowCrossOriginTiles: options.allowCrossOriginTiles });
-      return new TyphoonField(manifest, manifestUrl, fetch, options);
-    } catch (error) {
-      throw toCesiumError(error);
-    }
+    const resolved = resolveFieldOptions(options);
+    const { manifest, manifestUrl } = await fetchManifest(url, fetch, resolved.allowCrossOriginTiles);
+    return new TyphoonField(manifest, manifestUrl, fetch, resolved);
   }
 
   /**
@@ -201,10 +173,8 @@ export class TyphoonField {
   ): Promise<void> {
     const v = this.indexOf(variable, "prepareSample");
     const l = this.checkLevel(options.level, "prepareSample");
-    const bracket: TimeBracket = { index0: 0, index1: 0, weight: 0 };
-    if (!bracketTimeInto(this.timesMs, toTimeMs(time, "prepareSample: time"), this.options.timeMode, bracket)) return;
-    const timeIndices = bracket.index1 === bracket.index0 ? [bracket.index0] : [bracket.index0, bracket.index1];
-    await loadTilesNear(this.tiles, v, timeIndices, l, options.longitude, options.latitude);
+    const timeMs = toTimeMs(time, "prepareSample: time");
+    await prepareSampleTiles(this.tiles, this.sampledTimes, v, timeMs, l, options.longitude, options.latitude);
   }
 
   /**
@@ -217,16 +187,8 @@ export class TyphoonField {
    */
   sample(variable: string, longitude: number, latitude: number, heightM: number, time: FieldTime): number | undefined {
     const v = this.indexOf(variable, "sample");
-    if (!bracketTimeInto(this.timesMs, toTimeMs(time, "sample: time"), this.options.timeMode, scratchBracket))
-      return undefined;
-    const { index0, index1, weight } = scratchBracket;
-    for (let l = this.manifest.tiles.levels.length - 1; l >= 0; l--) {
-      const v0 = weight === 1 ? undefined : this.tiles.sampleLevel(v, index0, l, longitude, latitude, heightM);
-      const v1 = weight === 0 ? undefined : this.tiles.sampleLevel(v, index1, l, longitude, latitude, heightM);
-      const value = blendTimes(v0, v1, weight);
-      if (value !== undefined) return value;
-    }
-    return undefined;
+    const timeMs = toTimeMs(time, "sample: time");
+    return sampleTiles(this.tiles, this.sampledTimes, v, longitude, latitude, heightM, timeMs);
   }
 
   /**
@@ -247,8 +209,7 @@ export class TyphoonField {
     this.checkNotDestroyed("getVolumeTextures");
     const v = this.indexOf(variable, "getVolumeTextures");
     const context = frameState.context;
-    assertWebGL2(context, "TyphoonField.getVolumeTextures");
-    assertSupportedCesium("TyphoonField.getVolumeTextures");
+    assertCapabilities(context, "TyphoonField.getVolumeTextures");
     const timeMs = toTimeMs(time, "getVolumeTextures: time");
     if (!bracketTimeInto(this.timesMs, timeMs, this.options.timeMode, scratchBracket)) return undefined;
     const format = (this.formats[v] ??= chooseTextureFormat(
@@ -438,48 +399,4 @@ export class TyphoonField {
   private checkNotDestroyed(who: string): void {
     if (this.destroyed) throw new DeveloperError(`TyphoonField.${who}: this field was destroyed.`);
   }
-}
-
-/** Checks the numeric and enumerated options before any fetch. */
-function checkOptions(options: TyphoonFieldOptions): void {
-  if (
-    options.decodeWorkerMinimumBytes !== undefined &&
-    !(typeof options.decodeWorkerMinimumBytes === "number" && options.decodeWorkerMinimumBytes >= 0)
-  ) {
-    throw new DeveloperError(
-      `TyphoonField.fromUrl: options.decodeWorkerMinimumBytes must be a number ≥ 0, got ${String(options.decodeWorkerMinimumBytes)}.`,
-    );
-  }
-  const positive = [
-    "gpuMemoryBudgetBytes",
-    "cpuMemoryBudgetBytes",
-    "maximumScreenSpaceError",
-    "tileTimeoutMs",
-    "tileRetryDelayMs",
-  ] as const;
-  for (const key of positive) {
-    const value = options[key];
-    if (value !== undefined && !(typeof value === "number" && value > 0)) {
-      throw new DeveloperError(`TyphoonField.fromUrl: options.${key} must be a number > 0, got ${String(value)}.`);
-    }
-  }
-  const workers = options.decodeWorkers;
-  if (workers !== undefined && !(Number.isInteger(workers) && workers >= 0 && workers <= 16)) {
-    throw new DeveloperError(
-      `TyphoonField.fromUrl: options.decodeWorkers must be an integer in [0, 16], got ${String(workers)}.`,
-    );
-  }
-  const modes: readonly TimeMode[] = ["clamp", "hide"];
-  if (options.timeMode !== undefined && !modes.includes(options.timeMode)) {
-    throw new DeveloperError(
-      `TyphoonField.fromUrl: options.timeMode must be "clamp" or "hide", got ${JSON.stringify(options.timeMode)}.`,
-    );
-  }
-}
-
-/** Data-layer errors become Cesium's: bad data → RuntimeError, bad arguments → DeveloperError. */
-export function toCesiumError(error: unknown): unknown {
-  if (error instanceof TileDataError) return new RuntimeError(error.message);
-  if (error instanceof DataUsageError) return new DeveloperError(error.message);
-  return error;
 }

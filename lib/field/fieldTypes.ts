@@ -3,7 +3,7 @@ import type { FetchLike } from "../data/loader";
 import type { VariableRole } from "../data/manifestTypes";
 import type { TimeMode } from "../data/timeline";
 
-/** Options of `TyphoonField.fromUrl`. */
+/** Options of `TyphoonField.fromUrl`; defaults and accepted values in `FIELD_OPTIONS` (fieldOptions.ts). */
 export interface TyphoonFieldOptions {
   /** Fetches the manifest and tiles. Default: the page's `fetch`. */
   readonly fetch?: FetchLike;
@@ -34,28 +34,6 @@ export interface TyphoonFieldOptions {
   /** Wait before the first retry of a failed tile, ms; doubles per retry (4 tries, waits capped at 8 s). Default 500. */
   readonly tileRetryDelayMs?: number;
 }
-
-/** The defaults of {@link TyphoonFieldOptions}. */
-export const FIELD_DEFAULTS = {
-  /** 256 MiB. */
-  gpuMemoryBudgetBytes: 256 * 1024 * 1024,
-  /** 256 MiB. */
-  cpuMemoryBudgetBytes: 256 * 1024 * 1024,
-  timeMode: "clamp" as TimeMode,
-  allowCrossOriginTiles: false,
-  /** Pixels. */
-  maximumScreenSpaceError: 16,
-  preferFloatTextures: false,
-  /** Milliseconds. */
-  tileTimeoutMs: 20000,
-  /** Milliseconds. */
-  tileRetryDelayMs: 500,
-  /**
-   * Whole-level textures the budget must hold at once: the pair on screen and
-   * the next pair streaming in behind it.
-   */
-  residentVolumeCount: 4,
-} as const;
 
 /** A variable as the field exposes it. */
 export interface FieldVariable {

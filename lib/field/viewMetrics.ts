@@ -8,7 +8,9 @@ export interface FieldView {
 
 /**
  * Ground size of one pixel at the top of the volume, metres: the camera's
- * distance to that height times the pixel's angular size. Undefined without a camera.
+ * distance to that height times the pixel's angular size. Undefined without a camera, and wherever the camera
+ * gives no finite positive size (a 2D or morphing camera can give NaN): the level choice then falls back to the
+ * finest level that fits the budget instead of throwing out of a primitive's update().
  *
  * Performance: no allocation.
  */
@@ -16,12 +18,16 @@ export function metresPerPixelOf(view: FieldView, topHeightM: number): number | 
   const camera = view.camera;
   if (camera === undefined) return undefined;
   const frustum = camera.frustum as { fovy?: number; width?: number };
+  let metresPerPixel: number | undefined;
   if (frustum.fovy !== undefined) {
     const distanceM = Math.max(1, Math.abs(camera.positionCartographic.height - topHeightM));
-    return (2 * distanceM * Math.tan(frustum.fovy / 2)) / Math.max(1, view.context.drawingBufferHeight);
+    metresPerPixel = (2 * distanceM * Math.tan(frustum.fovy / 2)) / Math.max(1, view.context.drawingBufferHeight);
+  } else if (frustum.width !== undefined) {
+    metresPerPixel = frustum.width / Math.max(1, view.context.drawingBufferWidth);
   }
-  if (frustum.width !== undefined) return frustum.width / Math.max(1, view.context.drawingBufferWidth);
-  return undefined;
+  return metresPerPixel !== undefined && Number.isFinite(metresPerPixel) && metresPerPixel > 0
+    ? metresPerPixel
+    : undefined;
 }
 
 const scratchRectangle = new Rectangle();

@@ -1,19 +1,20 @@
 import { DeveloperError, RuntimeError } from "cesium";
-import { assertSupportedCesium } from "../cesium/capabilities";
+import { assertCapabilities, SceneModeGate } from "../cesium/capabilities";
 import { createOncePerFrameCommand } from "../cesium/commands";
 import { isContextLost, readFloatTexture } from "../cesium/gl";
 import type { Context, FrameState } from "../cesium/types";
-import { drawnHeightMap } from "../fusion/drawnHeight";
+import { drawnHeightMap } from "../geometry/drawnHeight";
 import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
-import { assertWebGL2 } from "../cesium/capabilities";
 import { toTimeMs } from "../field/fieldTime";
 import type { TyphoonField } from "../field/TyphoonField";
 import { boundsInto, frameWindInto, spawnRectangleInto, windVariablesOf, type FrameWind } from "./fieldWind";
-import { checkOption, resolveOptions, type ResolvedParticleOptions, type WindParticleOptions } from "./particleOptions";
+import { resolveOptions, type ResolvedParticleOptions, type WindParticleOptions } from "./particleOptions";
 import { ParticleDraw } from "./ParticleDraw";
 import { COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE, ParticleTextures } from "./ParticleTextures";
 import { SimulationClock, type FrameStep } from "./simulationClock";
 import { SimulationPasses, type UpdateShaderKey } from "./SimulationPasses";
+
+const WHO = "WindParticlePrimitive";
 
 /** Birth stamps are float32 in the shaders: the step counter wraps below 2^24 to stay exact. */
 const STEP_WRAP = 2 ** 24 - 2;
@@ -72,6 +73,7 @@ export class WindParticlePrimitive {
   private readonly requestNextFrame = (): boolean => this.wantsFrames && this.opts.requestRenderWhileAnimating;
   private readonly explicitFusion: ParticleVolumeFusion | undefined;
   private fusion: ParticleVolumeFusion | undefined;
+  private readonly sceneMode = new SceneModeGate(WHO);
   private destroyed = false;
 
   /**
@@ -121,13 +123,7 @@ export class WindParticlePrimitive {
    */
   setOptions(options: Partial<Omit<WindParticleOptions, "field" | "fusionGroup">>): void {
     this.checkNotDestroyed("setOptions");
-    const heightCount = this.field.grid.heights.length;
-    const next = { ...this.opts };
-    for (const [key, value] of Object.entries(options)) {
-      if (value === undefined) continue;
-      const name = key as keyof ResolvedParticleOptions;
-      (next as Record<string, unknown>)[name] = checkOption(name, value as never, heightCount);
-    }
+    const next = resolveOptions(options, this.field.grid.heights.length, this.opts);
     const changed = (name: keyof ResolvedParticleOptions): boolean => next[name] !== this.opts[name];
     if (changed("particleCount") || changed("trailLength")) this.freeTextures();
     if (changed("seed") || changed("levels")) this.needsReset = true;
@@ -138,16 +134,23 @@ export class WindParticlePrimitive {
 
   /**
    * Called by Cesium each frame. Advances the simulation once per frame, in render passes only (not in pick
-   * passes), and not at all while `show` is false; then queues the draw.
-   * @throws DeveloperError without WebGL2; RuntimeError without float render targets (EXT_color_buffer_float).
+   * passes), and not at all while `show` is false or outside 3D (one console warning; the step restarts from rest
+   * back in 3D); then queues the draw. Never throws for a run-time condition (a lost context goes to
+   * `field.errorEvent`).
+   * @throws DeveloperError after {@link destroy} and on the first frame of a context without WebGL2; RuntimeError
+   * there without float render targets (EXT_color_buffer_float).
    */
-  update(frameState: unknown): void {
+  update(frameState: FrameState): void {
     this.checkNotDestroyed("update");
-    const fs = frameState as FrameState;
+    const fs = frameState;
     if (!this.opts.show || !fs.passes.render) return;
+    if (!this.sceneMode.draws(fs.mode)) {
+      this.clock.restart();
+      return;
+    }
     const context = fs.context;
     if (isContextLost(context)) {
-      this.field.reportContextLost("WindParticlePrimitive");
+      this.field.reportContextLost(WHO);
       return;
     }
     if (this.context !== context) this.checkContext(context);
@@ -171,9 +174,9 @@ export class WindParticlePrimitive {
     if (this.wantsFrames && this.opts.requestRenderWhileAnimating) fs.afterRender.push(this.requestNextFrame);
   }
 
+  /** Once per context: the capabilities, then the context's fusion group (a new context frees the old one's GPU side). */
   private checkContext(context: Context): void {
-    assertWebGL2(context, "WindParticlePrimitive");
-    assertSupportedCesium("WindParticlePrimitive");
+    assertCapabilities(context, WHO);
     if (!context.colorBufferFloat) throw new RuntimeError(COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE);
     if (this.context !== undefined) this.releaseGpu();
     this.context = context;
@@ -352,6 +355,6 @@ export class WindParticlePrimitive {
   }
 
   private checkNotDestroyed(who: string): void {
-    if (this.destroyed) throw new DeveloperError(`WindParticlePrimitive.${who}: this primitive was destroyed.`);
+    if (this.destroyed) throw new DeveloperError(`${WHO}.${who}: this primitive was destroyed.`);
   }
 }

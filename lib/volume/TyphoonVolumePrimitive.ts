@@ -1,47 +1,34 @@
-import { BoundingSphere, DeveloperError, Intersect, JulianDate, SceneMode, type Camera, type Cartesian2 } from "cesium";
-import { assertSupportedCesium } from "../cesium/capabilities";
+import { BoundingSphere, DeveloperError, Intersect, JulianDate, type Camera, type Cartesian2 } from "cesium";
+import { assertCapabilities, SceneModeGate } from "../cesium/capabilities";
 import { isContextLost } from "../cesium/gl";
 import type { FrameState } from "../cesium/types";
-import { assertWebGL2 } from "../cesium/capabilities";
 import { TyphoonField } from "../field/TyphoonField";
-import type { MarchSettings } from "./cpuRayCaster";
+import { checkOptionIn, resolveIn } from "../options/optionTable";
 import { drawVolumeLegend, type VolumeLegendOptions } from "./legend";
 import { buildTransferFunction } from "./transferFunction";
 import { updateBoundingSphere } from "./volumeBounds";
 import {
   TRANSFER_FUNCTION_SIZE,
-  VOLUME_DEFAULTS,
   type ClipBounds,
   type ColorStop,
   type EdgeOptions,
   type InterpolationMode,
   type OpacityStop,
+  type ResolvedVolumeOptions,
   type SilhouetteOptions,
   type TyphoonVolumeOptions,
+  type VolumeOptionValues,
 } from "./volumeDefaults";
 import { createLayout, isEmptyBox, updateLayout } from "./volumeLayout";
-import * as check from "./volumeOptions";
+import { VOLUME_DEFAULTS, VOLUME_OPTIONS, VOLUME_WHO, type VolumeOptionContext } from "./volumeOptions";
 import { pickVolume, type VolumePickResult } from "./volumePick";
 import { VolumeRenderer } from "./VolumeRenderer";
 import type { RaymarchShaderKey } from "./volumeShaders";
-import { VolumeUniforms, type MarchUniformInput } from "./volumeUniforms";
+import { VolumeUniforms } from "./volumeUniforms";
 import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 
 const scratchSize: [number, number, number] = [1, 1, 1];
 const scratchKey: RaymarchShaderKey = { interpolation: "hybrid", silhouette: false, logDepth: false, fusion: "off" };
-const scratchMarch: MarchUniformInput = {
-  stepVoxels: 0,
-  earlyTerminationAlpha: 1,
-  hybridSpacing: 1,
-  jitter: false,
-  maximumSamples: 1,
-  valueRange: [0, 1],
-  silhouetteStrength: 0,
-  silhouetteExponent: 1,
-  edgeThreshold: 0,
-  edgeStrength: 0,
-  edgeColor: [1, 1, 1],
-};
 
 /**
  * A ray-cast volume of one field variable (wind speed by default), drawn on the globe as the shell segment of its
@@ -60,27 +47,9 @@ const scratchMarch: MarchUniformInput = {
 export class TyphoonVolumePrimitive {
   /** The field the textures come from. */
   readonly field: TyphoonField;
-  /** The variable drawn. */
-  readonly variable: string;
-  /** False: nothing is drawn and update() returns at once. */
-  show: boolean;
-  private interpolationMode: InterpolationMode;
-  private spacing: number;
-  private step: number;
-  private samples: number;
-  private termination: number;
-  private jitterOn: boolean;
-  private exaggeration: number;
-  private colors: readonly ColorStop[];
-  private opacities: readonly OpacityStop[];
-  private range: [number, number];
-  private clipBounds: ClipBounds;
-  private edgeOptions: EdgeOptions;
-  private edgeRgb: number[];
-  private silhouetteOptions: SilhouetteOptions;
-  private pickThreshold: number;
-  private fused: boolean;
-  private lambda: number;
+  /** The options in effect, checked against VOLUME_OPTIONS: the uniforms and pick() read this one object. */
+  private readonly opts: ResolvedVolumeOptions;
+  private readonly optionContext: VolumeOptionContext;
   private readonly explicitFusion: ParticleVolumeFusion | undefined;
   private fusionGroup: ParticleVolumeFusion | undefined;
   private readonly table = new Uint8Array(TRANSFER_FUNCTION_SIZE * 4);
@@ -90,6 +59,7 @@ export class TyphoonVolumePrimitive {
   private readonly boundingSphere = new BoundingSphere();
   private readonly renderer: VolumeRenderer;
   private readonly boundsKey = new Float64Array(6).fill(NaN);
+  private readonly sceneMode = new SceneModeGate(VOLUME_WHO);
   private layoutReady = false;
   private lastCamera: Camera | undefined;
   private readonly lastTime = new JulianDate();
@@ -103,177 +73,167 @@ export class TyphoonVolumePrimitive {
       );
     }
     this.field = options.field;
-    this.renderer = new VolumeRenderer(this, this.uniforms, this.boundingSphere);
-    const variable = options.variable ?? VOLUME_DEFAULTS.variable;
-    const meta = this.field.variables[variable];
-    if (typeof variable !== "string" || meta === undefined) {
-      const names = Object.keys(this.field.variables).map((n) => `"${n}"`);
-      throw new DeveloperError(
-        `TyphoonVolumePrimitive: variable must be one of the field's ${names.join(", ")}, got ${JSON.stringify(variable)}.`,
-      );
-    }
-    this.variable = variable;
+    this.optionContext = { variables: this.field.variables };
+    // The variable is checked first (also when left out): the default value range is its [min, max].
     const d = VOLUME_DEFAULTS;
-    this.show = check.checkBoolean("show", options.show ?? d.show);
-    this.interpolationMode = check.checkInterpolation(options.interpolation ?? d.interpolation);
-    this.spacing = check.checkInteger("hybridSpacing", options.hybridSpacing ?? d.hybridSpacing, 1, 64);
-    this.step = check.checkNumber("stepVoxels", options.stepVoxels ?? d.stepVoxels, 0.01, 16);
-    this.samples = check.checkInteger("maximumSamples", options.maximumSamples ?? d.maximumSamples, 1, 4096);
-    this.termination = check.checkTermination(options.earlyTerminationAlpha ?? d.earlyTerminationAlpha);
-    this.jitterOn = check.checkBoolean("jitter", options.jitter ?? d.jitter);
-    this.exaggeration = check.checkNumber(
-      "heightExaggeration",
-      options.heightExaggeration ?? d.heightExaggeration,
-      0.001,
-      1e4,
+    const variable = checkOptionIn(
+      VOLUME_OPTIONS,
+      VOLUME_WHO,
+      "variable",
+      options.variable ?? d.variable,
+      this.optionContext,
+      d.variable,
     );
-    this.colors = options.colorStops ?? d.colorStops;
-    check.checkColorStops(this.colors);
-    this.opacities = options.opacityStops ?? d.opacityStops;
-    check.checkOpacityStops(this.opacities);
-    this.range = check.checkValueRange(options.valueRange ?? [meta.min, meta.max]);
-    this.clipBounds = check.checkClip(options.clip ?? d.clip);
-    this.edgeOptions = { ...d.edges };
-    this.edgeRgb = [1, 1, 1];
-    this.edges = options.edges ?? {};
-    this.silhouetteOptions = { ...d.silhouette };
-    this.silhouette = options.silhouette ?? {};
-    this.pickThreshold = check.checkNumber("pickOpacity", options.pickOpacity ?? d.pickOpacity, 0, 1, true);
-    this.fused = check.checkBoolean("fusion", options.fusion ?? d.fusion);
-    this.lambda = check.checkNumber("fusionLambda", options.fusionLambda ?? d.fusionLambda, 0, 1);
+    const given = { ...options, variable };
+    const resolved = resolveIn(VOLUME_OPTIONS, VOLUME_WHO, d, given, this.optionContext, ["field", "fusionGroup"]);
+    const meta = this.field.variables[resolved.variable];
+    this.opts = { ...resolved, valueRange: resolved.valueRange ?? [meta.min, meta.max] };
     if (options.fusionGroup !== undefined && !(options.fusionGroup instanceof ParticleVolumeFusion)) {
       throw new DeveloperError("TyphoonVolumePrimitive: options.fusionGroup must be a ParticleVolumeFusion.");
     }
     this.explicitFusion = options.fusionGroup;
+    this.renderer = new VolumeRenderer(this, this.uniforms, this.boundingSphere);
   }
 
+  /**
+   * Checks one option against {@link VOLUME_OPTIONS} and keeps it: the one path of every setter. What depends on it
+   * is refreshed here (the transfer-function table; the edge target freed when edges turn off).
+   */
+  private setOption<K extends keyof VolumeOptionValues>(name: K, value: unknown): void {
+    this.checkNotDestroyed(name);
+    const checked = checkOptionIn(VOLUME_OPTIONS, VOLUME_WHO, name, value, this.optionContext, this.opts[name]);
+    (this.opts as VolumeOptionValues)[name] = checked;
+    if (name === "colorStops" || name === "opacityStops") this.tableDirty = true;
+    // Turning edges off frees their offscreen target now, not on the next drawn frame.
+    if (name === "edges" && !this.opts.edges.enabled) this.renderer.releaseEdges();
+  }
+
+  /** The variable drawn (read-only). */
+  get variable(): string {
+    return this.opts.variable;
+  }
+  /** False: nothing is drawn and update() returns at once. */
+  get show(): boolean {
+    return this.opts.show;
+  }
+  set show(value: boolean) {
+    this.setOption("show", value);
+  }
   /**
    * Whether the volume fuses with the particles (paper §3.3): each ray stops at the nearest particle or opaque
    * surface and the volume blends over the particle colour. False reproduces the plain overlay, particles drawn
    * over the volume everywhere (the paper's Fig. 14 and Supplementary Fig. 8A).
    */
   get fusion(): boolean {
-    return this.fused;
+    return this.opts.fusion;
   }
-
   set fusion(value: boolean) {
-    this.fused = check.checkBoolean("fusion", value);
+    this.setOption("fusion", value);
   }
-
-  /** λ of Eq. 12, in [0, 1]; see {@link VOLUME_DEFAULTS}.fusionLambda. */
+  /** λ of Eq. 12, in [0, 1]; see {@link VOLUME_OPTIONS}.fusionLambda. */
   get fusionLambda(): number {
-    return this.lambda;
+    return this.opts.fusionLambda;
   }
-
   set fusionLambda(value: number) {
-    this.lambda = check.checkNumber("fusionLambda", value, 0, 1);
+    this.setOption("fusionLambda", value);
   }
-
-  /** Resampling mode; see {@link InterpolationMode}. */
+  /** Resampling mode; see {@link InterpolationMode}. Changing it rebuilds the shader once. */
   get interpolation(): InterpolationMode {
-    return this.interpolationMode;
+    return this.opts.interpolation;
   }
   set interpolation(value: InterpolationMode) {
-    this.interpolationMode = check.checkInterpolation(value);
+    this.setOption("interpolation", value);
   }
-  /** s of Eq. 9, an integer ≥ 1. */
+  /** s of Eq. 9, an integer in [1, 64]. */
   get hybridSpacing(): number {
-    return this.spacing;
+    return this.opts.hybridSpacing;
   }
   set hybridSpacing(value: number) {
-    this.spacing = check.checkInteger("hybridSpacing", value, 1, 64);
+    this.setOption("hybridSpacing", value);
   }
-  /** Sample spacing along a ray, voxels. */
+  /** Sample spacing along a ray, voxels, [0.01, 16]. */
   get stepVoxels(): number {
-    return this.step;
+    return this.opts.stepVoxels;
   }
   set stepVoxels(value: number) {
-    this.step = check.checkNumber("stepVoxels", value, 0.01, 16);
+    this.setOption("stepVoxels", value);
   }
-  /** Most samples per ray. */
+  /** Most samples per ray, an integer in [1, 4096]. */
   get maximumSamples(): number {
-    return this.samples;
+    return this.opts.maximumSamples;
   }
   set maximumSamples(value: number) {
-    this.samples = check.checkInteger("maximumSamples", value, 1, 4096);
+    this.setOption("maximumSamples", value);
   }
-  /** Accumulated opacity that ends a ray (1: never early). */
+  /** Accumulated opacity that ends a ray, (0, 1] (1: never early). */
   get earlyTerminationAlpha(): number {
-    return this.termination;
+    return this.opts.earlyTerminationAlpha;
   }
   set earlyTerminationAlpha(value: number) {
-    this.termination = check.checkTermination(value);
+    this.setOption("earlyTerminationAlpha", value);
   }
   /** Per-pixel jittered ray start. */
   get jitter(): boolean {
-    return this.jitterOn;
+    return this.opts.jitter;
   }
   set jitter(value: boolean) {
-    this.jitterOn = check.checkBoolean("jitter", value);
+    this.setOption("jitter", value);
   }
-  /** Factor on data heights before scene.verticalExaggeration. */
+  /** Factor on data heights before scene.verticalExaggeration, [0.001, 10 000] (shared with the particles). */
   get heightExaggeration(): number {
-    return this.exaggeration;
+    return this.opts.heightExaggeration;
   }
   set heightExaggeration(value: number) {
-    this.exaggeration = check.checkNumber("heightExaggeration", value, 0.001, 1e4);
+    this.setOption("heightExaggeration", value);
   }
   /** Colour ramp stops (positions in [0, 1] of valueRange). Setting one re-uploads the 1 KiB table. */
   get colorStops(): readonly ColorStop[] {
-    return this.colors;
+    return this.opts.colorStops;
   }
   set colorStops(value: readonly ColorStop[]) {
-    check.checkColorStops(value);
-    this.colors = value;
-    this.tableDirty = true;
+    this.setOption("colorStops", value);
   }
-  /** Opacity stops (per voxel of path). */
+  /** Opacity stops (per voxel of path). Setting one re-uploads the 1 KiB table. */
   get opacityStops(): readonly OpacityStop[] {
-    return this.opacities;
+    return this.opts.opacityStops;
   }
   set opacityStops(value: readonly OpacityStop[]) {
-    check.checkOpacityStops(value);
-    this.opacities = value;
-    this.tableDirty = true;
+    this.setOption("opacityStops", value);
   }
   /** [min, max] mapped onto the transfer function, the variable's units. */
   get valueRange(): readonly [number, number] {
-    return this.range;
+    return this.opts.valueRange;
   }
   set valueRange(value: readonly [number, number]) {
-    this.range = check.checkValueRange(value);
+    this.setOption("valueRange", value);
   }
   /** The section drawn (degrees, data metres); {} for the whole domain. */
   get clip(): ClipBounds {
-    return this.clipBounds;
+    return this.opts.clip;
   }
   set clip(value: ClipBounds) {
-    this.clipBounds = check.checkClip(value);
+    this.setOption("clip", value);
   }
   /** Sobel edge enhancement; a partial object updates the fields it names. */
   get edges(): EdgeOptions {
-    return this.edgeOptions;
+    return this.opts.edges;
   }
   set edges(value: Partial<EdgeOptions>) {
-    const next = { ...this.edgeOptions, ...value };
-    check.checkBoolean("edges.enabled", next.enabled);
-    check.checkNumber("edges.threshold", next.threshold, 0, 8);
-    check.checkNumber("edges.strength", next.strength, 0, 1);
-    this.edgeRgb = check.checkColor("edges.color", next.color);
-    this.edgeOptions = next;
-    // Turning edges off frees their offscreen target now, not on the next drawn frame.
-    if (!next.enabled) this.renderer.releaseEdges();
+    this.setOption("edges", value);
   }
   /** Gradient silhouettes; a partial object updates the fields it names. */
   get silhouette(): SilhouetteOptions {
-    return this.silhouetteOptions;
+    return this.opts.silhouette;
   }
   set silhouette(value: Partial<SilhouetteOptions>) {
-    const next = { ...this.silhouetteOptions, ...value };
-    check.checkBoolean("silhouette.enabled", next.enabled);
-    check.checkNumber("silhouette.strength", next.strength, 0, 1);
-    check.checkNumber("silhouette.exponent", next.exponent, 0.1, 64);
-    this.silhouetteOptions = next;
+    this.setOption("silhouette", value);
+  }
+  /** Accumulated opacity, in (0, 1), at which {@link pick} reports a hit. */
+  get pickOpacity(): number {
+    return this.opts.pickOpacity;
+  }
+  set pickOpacity(value: number) {
+    this.setOption("pickOpacity", value);
   }
 
   /** The transfer function as the GPU sees it: 256 RGBA8 texels over valueRange (alpha per voxel). */
@@ -286,8 +246,8 @@ export class TyphoonVolumePrimitive {
   drawLegend(canvas: HTMLCanvasElement, options: Partial<VolumeLegendOptions> = {}): HTMLCanvasElement {
     return drawVolumeLegend(canvas, {
       table: this.transferFunctionTable,
-      valueRange: this.range,
-      units: this.field.variables[this.variable].units,
+      valueRange: this.opts.valueRange,
+      units: this.field.variables[this.opts.variable].units,
       ...options,
     });
   }
@@ -299,31 +259,39 @@ export class TyphoonVolumePrimitive {
    * (TyphoonField.prepareSample). Performance: one CPU ray march, O(samples · levels).
    */
   pick(windowPosition: Cartesian2): VolumePickResult | undefined {
-    if (this.destroyed || !this.layoutReady || this.lastCamera === undefined) return undefined;
+    this.checkNotDestroyed("pick");
+    if (!this.layoutReady || this.lastCamera === undefined) return undefined;
+    const opts = this.opts;
     return pickVolume(
       this.lastCamera,
       windowPosition,
       this.field,
-      this.variable,
+      opts.variable,
       this.lastTime,
       this.layout,
       // field.sample is trilinear already: every sample is read directly (no hybrid lerp), so the value reported is
-      // the field's at the point reported.
-      { ...this.marchSettings(), interpolation: "trilinear" },
-      this.pickThreshold,
+      // the field's at the point reported. Segment midpoints, as the GPU without jitter.
+      { ...opts, interpolation: "trilinear", table: this.transferFunctionTable, sampleOffset: 0.5 },
+      opts.pickOpacity,
     );
   }
 
-  /** Called by Cesium each frame. Pushes nothing when hidden, in pick passes, off screen or before data arrive. */
+  /**
+   * Called by Cesium each frame. Pushes nothing when hidden, in pick passes, outside 3D (one console warning),
+   * off screen or before data arrive; never throws for a run-time condition (a lost context is reported through
+   * `field.errorEvent`).
+   * @throws DeveloperError after {@link destroy}, and on the first frame of a context without WebGL2.
+   */
   update(frameState: FrameState): void {
-    if (!this.show || !frameState.passes.render || frameState.mode !== SceneMode.SCENE3D) return;
-    assertWebGL2(frameState.context, "TyphoonVolumePrimitive");
-    assertSupportedCesium("TyphoonVolumePrimitive");
+    this.checkNotDestroyed("update");
+    const opts = this.opts;
+    if (!opts.show || !frameState.passes.render || !this.sceneMode.draws(frameState.mode)) return;
+    assertCapabilities(frameState.context, VOLUME_WHO);
     if (isContextLost(frameState.context)) {
-      this.field.reportContextLost("TyphoonVolumePrimitive");
+      this.field.reportContextLost(VOLUME_WHO);
       return;
     }
-    const textures = this.field.getVolumeTextures(frameState, this.variable, frameState.time);
+    const textures = this.field.getVolumeTextures(frameState, opts.variable, frameState.time);
     if (textures === undefined) return;
     const { texture0 } = textures;
     scratchSize[0] = texture0.width;
@@ -334,8 +302,8 @@ export class TyphoonVolumePrimitive {
       textures.bounds,
       scratchSize,
       this.field.grid.heights,
-      this.clipBounds,
-      this.exaggeration,
+      opts.clip,
+      opts.heightExaggeration,
       frameState.verticalExaggeration,
       frameState.verticalExaggerationRelativeHeight,
     );
@@ -352,28 +320,16 @@ export class TyphoonVolumePrimitive {
     u.volume1 = textures.texture1;
     u.timeWeight = textures.weight;
     u.setLayout(this.layout);
-    const march = scratchMarch;
-    march.stepVoxels = this.step;
-    march.earlyTerminationAlpha = this.termination;
-    march.hybridSpacing = this.spacing;
-    march.jitter = this.jitterOn;
-    march.maximumSamples = this.samples;
-    march.valueRange = this.range;
-    march.silhouetteStrength = this.silhouetteOptions.strength;
-    march.silhouetteExponent = this.silhouetteOptions.exponent;
-    march.edgeThreshold = this.edgeOptions.threshold;
-    march.edgeStrength = this.edgeOptions.strength;
-    march.edgeColor = this.edgeRgb;
-    u.setMarch(march);
+    u.setOptions(opts);
     // Textures the GPU cannot filter (R32F without OES_texture_float_linear) take the manual path.
     scratchKey.interpolation =
-      this.interpolationMode === "trilinear" && !textures.linear ? "trilinear-manual" : this.interpolationMode;
-    scratchKey.silhouette = this.silhouetteOptions.enabled;
+      opts.interpolation === "trilinear" && !textures.linear ? "trilinear-manual" : opts.interpolation;
+    scratchKey.silhouette = opts.silhouette.enabled;
     scratchKey.logDepth = frameState.useLogDepth;
-    const fusion = this.fused ? this.joinFusion(frameState) : undefined;
-    scratchKey.fusion = fusion === undefined ? "off" : this.edgeOptions.enabled ? "fused-edges" : "fused";
-    u.fusionLambda = this.lambda;
-    this.renderer.queue(frameState, scratchKey, this.edgeOptions.enabled, fusion, this.boundingSphere);
+    const fusion = opts.fusion ? this.joinFusion(frameState) : undefined;
+    scratchKey.fusion = fusion === undefined ? "off" : opts.edges.enabled ? "fused-edges" : "fused";
+    u.fusionLambda = opts.fusionLambda;
+    this.renderer.queue(frameState, scratchKey, opts.edges.enabled, fusion, this.boundingSphere);
   }
 
   /** The fusion group, joined on the first fused frame (released by destroy). */
@@ -400,21 +356,12 @@ export class TyphoonVolumePrimitive {
     return undefined;
   }
 
-  private marchSettings(): MarchSettings {
-    return {
-      interpolation: this.interpolationMode,
-      hybridSpacing: this.spacing,
-      stepVoxels: this.step,
-      maximumSamples: this.samples,
-      earlyTerminationAlpha: this.termination,
-      valueRange: this.range,
-      table: this.transferFunctionTable,
-      sampleOffset: 0.5,
-    };
+  private checkNotDestroyed(who: string): void {
+    if (this.destroyed) throw new DeveloperError(`TyphoonVolumePrimitive.${who}: this primitive was destroyed.`);
   }
 
   private rebuildTable(): void {
-    buildTransferFunction(this.colors, this.opacities, this.table);
+    buildTransferFunction(this.opts.colorStops, this.opts.opacityStops, this.table);
     this.tableDirty = false;
   }
 }

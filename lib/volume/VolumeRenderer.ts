@@ -21,6 +21,7 @@ import {
   Pass,
   PixelDatatype,
   PixelFormat,
+  releaseRenderState,
   RenderState,
   Texture,
 } from "../cesium/renderer";
@@ -35,7 +36,21 @@ export interface VolumeResourceCounts {
   textures: number;
   framebuffers: number;
   programs: number;
+  /** References this renderer holds in Cesium's render-state cache. */
+  renderStates: number;
 }
+
+/**
+ * The descriptions the two render states are made from. Cesium's cache counts references per description, so the
+ * same objects are handed back to release them (a RenderState instance is not a key the cache knows).
+ */
+const BLEND_STATE = Object.freeze({
+  depthTest: { enabled: false },
+  depthMask: false,
+  blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,
+});
+// Into the offscreen target every pixel is overwritten, so it needs no clear.
+const OVERWRITE_STATE = Object.freeze({ depthTest: { enabled: false }, depthMask: false });
 
 /** The volume's GPU resources and commands (see the file comment for the pass order). */
 export class VolumeRenderer {
@@ -90,13 +105,8 @@ export class VolumeRenderer {
     bounds: BoundingSphere,
   ): void {
     const context = frameState.context;
-    this.blendState ??= RenderState.fromCache({
-      depthTest: { enabled: false },
-      depthMask: false,
-      blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,
-    });
-    // Into the offscreen target every pixel is overwritten, so it needs no clear.
-    this.overwriteState ??= RenderState.fromCache({ depthTest: { enabled: false }, depthMask: false });
+    this.blendState ??= RenderState.fromCache(BLEND_STATE);
+    this.overwriteState ??= RenderState.fromCache(OVERWRITE_STATE);
     if (this.raymarchProgram === undefined || !sameKey(key, this.raymarchKey)) {
       this.raymarchProgram?.destroy();
       this.raymarchProgram = createRaymarchProgram(context, key);
@@ -147,15 +157,22 @@ export class VolumeRenderer {
       textures: (this.table ? 1 : 0) + (this.target?.numberOfColorAttachments ?? 0),
       framebuffers: this.target ? 1 : 0,
       programs: (this.raymarchProgram ? 1 : 0) + (this.edgesProgram ? 1 : 0),
+      renderStates: (this.blendState ? 1 : 0) + (this.overwriteState ? 1 : 0),
     };
   }
 
-  /** Frees every GPU resource. */
+  /** Frees every GPU resource and drops its references in Cesium's render-state cache. */
   destroy(): void {
     this.freeEdges();
     this.raymarchProgram = this.raymarchProgram?.destroy();
     this.table = this.table?.destroy();
     this.uniforms.table = undefined;
+    if (this.blendState !== undefined) releaseRenderState(BLEND_STATE);
+    if (this.overwriteState !== undefined) releaseRenderState(OVERWRITE_STATE);
+    this.blendState = undefined;
+    this.overwriteState = undefined;
+    this.raymarchCommand.renderState = undefined;
+    this.edgesCommand.renderState = undefined;
   }
 
   /** The edge pass's target: the image, and when fused the volume's own opacity as attachment 1. */

@@ -1,9 +1,9 @@
 /**
- * The options of {@link TyphoonVolumePrimitive}, their defaults (one object,
- * mirrored in docs/volume.md) and the enum codes that the shaders receive as
- * `#define`s, so no constant is typed twice.
+ * The types of {@link TyphoonVolumePrimitive}'s options and the constants its shaders receive as `#define`s (enum
+ * codes, table sizes), so no constant is typed twice. The options' defaults and checks are one table in
+ * volumeOptions.ts (`VOLUME_OPTIONS`, `VOLUME_DEFAULTS`); this module holds no values the shaders do not need, so
+ * the shader and transfer-function modules can import it without importing the checks.
  */
-import { DEFAULT_HEIGHT_EXAGGERATION } from "../fusion/drawnHeight";
 import type { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 
 /** How the ray caster reads a value between texel centres. */
@@ -63,7 +63,7 @@ export interface SilhouetteOptions {
   readonly exponent: number;
 }
 
-/** Options of {@link TyphoonVolumePrimitive}. Every one except `field` has a default in {@link VOLUME_DEFAULTS}. */
+/** Options of {@link TyphoonVolumePrimitive}. Every one except `field` and `fusionGroup` is an entry of `VOLUME_OPTIONS`. */
 export interface TyphoonVolumeOptions {
   /** The field the textures come from (required). */
   readonly field: import("../field/TyphoonField").TyphoonField;
@@ -94,54 +94,31 @@ export interface TyphoonVolumeOptions {
   readonly fusionGroup?: ParticleVolumeFusion;
 }
 
-/** The defaults of {@link TyphoonVolumeOptions}, with meaning and units. docs/volume.md mirrors this object. */
-export const VOLUME_DEFAULTS = {
-  /** The variable drawn. */
-  variable: "speed",
-  /** False draws nothing and pushes no command. */
-  show: true,
-  /**
-   * Resampling method (paper §3.1.1 and §3.1.3). Hardware trilinear: faster and more accurate than the paper's
-   * hybrid on every view measured (docs/performance.md).
-   */
-  interpolation: "trilinear" as InterpolationMode,
-  /** s of Eq. 9: every s-th sample is trilinear, the ones between are linear in the two trilinear anchors. */
-  hybridSpacing: 3,
-  /** Distance between samples along a ray, in voxels (the ray's length in texel units of the level shown). */
-  stepVoxels: 0.5,
-  /** Most samples one ray takes; longer rays take longer steps (opacity is corrected for it). */
-  maximumSamples: 256,
-  /** Front-to-back compositing stops once accumulated opacity reaches this (0–1; 1 never stops early). */
-  earlyTerminationAlpha: 0.98,
-  /** Offset each pixel's first sample by a per-pixel hash of up to one step, trading banding for noise. */
-  jitter: false,
-  /** Data heights are multiplied by this before drawing (the paper exaggerates); then by scene.verticalExaggeration. */
-  heightExaggeration: DEFAULT_HEIGHT_EXAGGERATION,
-  /** Colour ramp, red high through blue low as in the paper, positions in [0, 1] of `valueRange`. */
-  colorStops: [
-    { position: 0, color: [0.0, 0.0, 1.0] },
-    { position: 0.25, color: [0.0, 0.75, 1.0] },
-    { position: 0.5, color: [0.0, 1.0, 0.0] },
-    { position: 0.75, color: [1.0, 1.0, 0.0] },
-    { position: 1, color: [1.0, 0.0, 0.0] },
-  ] as readonly ColorStop[],
-  /** Opacity per voxel of path length, so calm air is clear and the eyewall dense. */
-  opacityStops: [
-    { position: 0, opacity: 0 },
-    { position: 0.3, opacity: 0.02 },
-    { position: 1, opacity: 0.35 },
-  ] as readonly OpacityStop[],
-  /** Sections: none. */
-  clip: {} as ClipBounds,
-  edges: { enabled: false, threshold: 0.3, strength: 0.8, color: [1, 1, 1] } as EdgeOptions,
-  silhouette: { enabled: false, strength: 0.6, exponent: 2 } as SilhouetteOptions,
-  /** Accumulated opacity where pick() reports the point. */
-  pickOpacity: 0.1,
-  /** Fused: particles in front are seen whole, inside the eye through the volume before them, behind it dimmed. */
-  fusion: true,
-  /** 0: a particle behind the volume is dimmed by the volume's full opacity (physically right); 1: not at all. */
-  fusionLambda: 0,
-} as const;
+/** The options as a primitive holds them once checked: every entry of `VOLUME_OPTIONS`. */
+export interface VolumeOptionValues {
+  variable: string;
+  show: boolean;
+  interpolation: InterpolationMode;
+  hybridSpacing: number;
+  stepVoxels: number;
+  maximumSamples: number;
+  earlyTerminationAlpha: number;
+  jitter: boolean;
+  heightExaggeration: number;
+  colorStops: readonly ColorStop[];
+  opacityStops: readonly OpacityStop[];
+  /** Undefined only in the defaults: the variable's [min, max] stands in. */
+  valueRange: readonly [number, number] | undefined;
+  clip: ClipBounds;
+  edges: EdgeOptions;
+  silhouette: SilhouetteOptions;
+  pickOpacity: number;
+  fusion: boolean;
+  fusionLambda: number;
+}
+
+/** The resolved options of one primitive: its value range is known (the variable's when none was given). */
+export type ResolvedVolumeOptions = VolumeOptionValues & { valueRange: readonly [number, number] };
 
 /** Entries of the height → level lookup table the shader interpolates (a multiple of 4: it is sent as vec4s). */
 export const HEIGHT_TABLE_SIZE = 128;

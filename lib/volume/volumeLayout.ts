@@ -7,7 +7,7 @@
 import type { VolumeBounds } from "../field/fieldTypes";
 import { HEIGHT_TABLE_SIZE, type ClipBounds } from "./volumeDefaults";
 import { longitudeOffset, type ShellBox } from "./shellGeometry";
-import { drawnHeightMap } from "../fusion/drawnHeight";
+import { drawnHeightMap } from "../geometry/drawnHeight";
 
 const DEGREES = Math.PI / 180;
 

@@ -1,126 +1,199 @@
 /**
- * Checks of the volume's options: each failure is a DeveloperError that names
- * the option, what was expected and what came.
+ * The volume's options: one table (default and check per option) that the constructor, the property setters, the
+ * uniforms and the CPU picker all read, and the exported {@link VOLUME_DEFAULTS} read off it. docs/volume.md mirrors
+ * the table. Each failure is a DeveloperError that names the option, what was expected and what came.
  */
-import { DeveloperError } from "cesium";
+import type { FieldVariable } from "../field/fieldTypes";
+import { HEIGHT_EXAGGERATION_OPTION } from "../geometry/drawnHeight";
+import {
+  booleanOption,
+  checkBoolean,
+  checkNumber,
+  defaultsOf,
+  enumOption,
+  fail,
+  integerOption,
+  numberOption,
+  type OptionSpec,
+  type OptionTable,
+} from "../options/optionTable";
 import { checkStops, parseColor } from "./transferFunction";
-import { INTERPOLATION_CODES, type ClipBounds, type InterpolationMode } from "./volumeDefaults";
+import {
+  INTERPOLATION_CODES,
+  type ClipBounds,
+  type ColorStop,
+  type EdgeOptions,
+  type InterpolationMode,
+  type OpacityStop,
+  type SilhouetteOptions,
+  type VolumeOptionValues,
+} from "./volumeDefaults";
 
-const WHO = "TyphoonVolumePrimitive";
+/** The name every volume error starts with. */
+export const VOLUME_WHO = "TyphoonVolumePrimitive";
 
-function fail(name: string, expected: string, value: unknown): never {
-  throw new DeveloperError(`${WHO}: ${name} must be ${expected}, got ${describe(value)}.`);
+/** What the volume's checks need beyond the value: the field's variables. */
+export interface VolumeOptionContext {
+  readonly variables: Readonly<Record<string, FieldVariable>>;
 }
 
-function describe(value: unknown): string {
-  if (typeof value === "number") return String(value);
-  if (value === undefined) return "undefined";
-  try {
-    return JSON.stringify(value);
-  } catch {
-    return String(value);
-  }
-}
-
-/** A finite number in [min, max] (either end open when `open`). */
-export function checkNumber(name: string, value: unknown, min: number, max: number, open = false): number {
-  const ok =
-    typeof value === "number" &&
-    Number.isFinite(value) &&
-    (open ? value > min && value < max : value >= min && value <= max);
-  if (!ok) fail(name, open ? `a number in (${min}, ${max})` : `a number in [${min}, ${max}]`, value);
-  return value as number;
-}
-
-/** An integer in [min, max]. */
-export function checkInteger(name: string, value: unknown, min: number, max: number): number {
-  if (!(typeof value === "number" && Number.isInteger(value) && value >= min && value <= max)) {
-    fail(name, `an integer in [${min}, ${max}]`, value);
-  }
-  return value as number;
-}
-
-/** earlyTerminationAlpha: in (0, 1]; 1 never ends a ray early. */
-export function checkTermination(value: unknown): number {
-  if (!(typeof value === "number" && value > 0 && value <= 1))
-    fail("earlyTerminationAlpha", "a number in (0, 1]", value);
-  return value as number;
-}
-
-/** true or false. */
-export function checkBoolean(name: string, value: unknown): boolean {
-  if (typeof value !== "boolean") fail(name, "true or false", value);
-  return value as boolean;
-}
-
-/** One of the {@link InterpolationMode}s. */
-export function checkInterpolation(value: unknown): InterpolationMode {
-  if (typeof value !== "string" || !(value in INTERPOLATION_CODES)) {
-    fail(
-      "interpolation",
-      `one of ${Object.keys(INTERPOLATION_CODES)
-        .map((m) => `"${m}"`)
-        .join(", ")}`,
-      value,
-    );
-  }
-  return value as InterpolationMode;
-}
-
-/** [min, max] with min < max, finite. */
-export function checkValueRange(value: unknown): [number, number] {
-  if (
-    !Array.isArray(value) ||
-    value.length !== 2 ||
-    !value.every((v) => typeof v === "number" && Number.isFinite(v)) ||
-    !(value[0] < value[1])
-  ) {
-    fail("valueRange", "[min, max] with finite min < max", value);
-  }
-  return [value[0], value[1]];
-}
-
-/** Clip sides: degrees and metres, each optional, south ≤ north and min ≤ max where both are given. */
-export function checkClip(value: unknown): ClipBounds {
-  if (typeof value !== "object" || value === null || Array.isArray(value)) {
-    fail("clip", "an object { west?, south?, east?, north?, minimumHeightM?, maximumHeightM? }", value);
-  }
-  const clip = value as Record<string, unknown>;
-  const known = ["west", "south", "east", "north", "minimumHeightM", "maximumHeightM"];
-  for (const key of Object.keys(clip)) {
-    if (!known.includes(key)) fail(`clip.${key}`, `one of the keys ${known.join(", ")} (unknown key)`, clip[key]);
-    if (clip[key] !== undefined && !(typeof clip[key] === "number" && Number.isFinite(clip[key]))) {
-      fail(`clip.${key}`, "a finite number", clip[key]);
+const variableOption: OptionSpec<string, VolumeOptionContext> = {
+  default: "speed",
+  check: (value, name, who, { variables }) => {
+    if (typeof value !== "string" || variables[value] === undefined) {
+      const names = Object.keys(variables).map((n) => `"${n}"`);
+      fail(who, name, `one of the field's ${names.join(", ")}`, value);
     }
-  }
-  for (const key of ["south", "north"]) {
-    if (clip[key] !== undefined) checkNumber(`clip.${key}`, clip[key], -90, 90);
-  }
-  if (clip.south !== undefined && clip.north !== undefined && (clip.south as number) > (clip.north as number)) {
-    fail("clip.north", `≥ clip.south (${clip.south})`, clip.north);
-  }
-  const low = clip.minimumHeightM as number | undefined;
-  const high = clip.maximumHeightM as number | undefined;
-  if (low !== undefined && high !== undefined && low > high)
-    fail("clip.maximumHeightM", `≥ clip.minimumHeightM (${low})`, high);
-  return { ...(clip as ClipBounds) };
+    return value;
+  },
+};
+
+function stopsOption<T>(defaultValue: readonly T[], valueKey: "color" | "opacity"): OptionSpec<readonly T[], unknown> {
+  return {
+    default: defaultValue,
+    check: (value, name, who) => {
+      checkStops(value, `${who}: ${name}`, valueKey);
+      return value as readonly T[];
+    },
+  };
 }
 
-/** The edge colour as [r, g, b]. */
-export function checkColor(name: string, value: unknown): number[] {
+const valueRangeOption: OptionSpec<readonly [number, number] | undefined, unknown> = {
+  default: undefined,
+  check: (value, name, who) => {
+    const ok =
+      Array.isArray(value) &&
+      value.length === 2 &&
+      value.every((v) => typeof v === "number" && Number.isFinite(v)) &&
+      value[0] < value[1];
+    if (!ok) fail(who, name, "[min, max] with finite min < max", value);
+    return [value[0], value[1]];
+  },
+};
+
+const CLIP_KEYS = ["west", "south", "east", "north", "minimumHeightM", "maximumHeightM"];
+
+const clipOption: OptionSpec<ClipBounds, unknown> = {
+  default: Object.freeze({}),
+  check: (value, name, who) => {
+    if (typeof value !== "object" || value === null || Array.isArray(value)) {
+      fail(who, name, "an object { west?, south?, east?, north?, minimumHeightM?, maximumHeightM? }", value);
+    }
+    const clip = value as Record<string, unknown>;
+    for (const key of Object.keys(clip)) {
+      if (!CLIP_KEYS.includes(key))
+        fail(who, `${name}.${key}`, `one of the keys ${CLIP_KEYS.join(", ")} (unknown key)`, clip[key]);
+      if (clip[key] !== undefined && !(typeof clip[key] === "number" && Number.isFinite(clip[key]))) {
+        fail(who, `${name}.${key}`, "a finite number", clip[key]);
+      }
+    }
+    for (const key of ["south", "north"]) {
+      if (clip[key] !== undefined) checkNumber(who, `${name}.${key}`, clip[key], -90, 90);
+    }
+    const { south, north, minimumHeightM: low, maximumHeightM: high } = clip as ClipBounds;
+    if (south !== undefined && north !== undefined && south > north)
+      fail(who, `${name}.north`, `≥ ${name}.south (${south})`, north);
+    if (low !== undefined && high !== undefined && low > high) {
+      fail(who, `${name}.maximumHeightM`, `≥ ${name}.minimumHeightM (${low})`, high);
+    }
+    return { ...(clip as ClipBounds) };
+  },
+};
+
+/** Checks a colour (CSS or [r, g, b] in [0, 1]) with the volume's message. */
+function checkColor(who: string, name: string, value: unknown): void {
   try {
-    return parseColor(value, name, [0, 0, 0]);
+    parseColor(value, name, [0, 0, 0]);
   } catch {
-    return fail(name, "a CSS colour or [r, g, b] in [0, 1]", value);
+    fail(who, name, "a CSS colour or [r, g, b] in [0, 1]", value);
   }
 }
 
-/** Colour stops: see transferFunction.checkStops. */
-export function checkColorStops(value: unknown): void {
-  checkStops(value, `${WHO}: colorStops`, "color");
-}
+/** A partial object updates the fields it names: the check merges it into the options in effect. */
+const edgesOption: OptionSpec<EdgeOptions, unknown> = {
+  default: Object.freeze({ enabled: false, threshold: 0.3, strength: 0.8, color: [1, 1, 1] as const }),
+  check: (value, name, who, _context, previous) => {
+    const next = { ...previous, ...(value as Partial<EdgeOptions>) };
+    checkBoolean(who, `${name}.enabled`, next.enabled);
+    checkNumber(who, `${name}.threshold`, next.threshold, 0, 8);
+    checkNumber(who, `${name}.strength`, next.strength, 0, 1);
+    checkColor(who, `${name}.color`, next.color);
+    return next;
+  },
+};
 
-/** Opacity stops: see transferFunction.checkStops. */
-export function checkOpacityStops(value: unknown): void {
-  checkStops(value, `${WHO}: opacityStops`, "opacity");
-}
+const silhouetteOption: OptionSpec<SilhouetteOptions, unknown> = {
+  default: Object.freeze({ enabled: false, strength: 0.6, exponent: 2 }),
+  check: (value, name, who, _context, previous) => {
+    const next = { ...previous, ...(value as Partial<SilhouetteOptions>) };
+    checkBoolean(who, `${name}.enabled`, next.enabled);
+    checkNumber(who, `${name}.strength`, next.strength, 0, 1);
+    checkNumber(who, `${name}.exponent`, next.exponent, 0.1, 64);
+    return next;
+  },
+};
+
+/**
+ * Every option of {@link TyphoonVolumeOptions} but `field` and `fusionGroup`: its default and its accepted values.
+ * The constructor resolves against it and each property setter checks against it; docs/volume.md mirrors it.
+ */
+export const VOLUME_OPTIONS: OptionTable<VolumeOptionValues, VolumeOptionContext> = Object.freeze({
+  /** The variable drawn: one of the field's (read-only after construction). */
+  variable: variableOption,
+  /** False draws nothing and pushes no command. */
+  show: booleanOption(true),
+  /**
+   * Resampling method (paper §3.1.1 and §3.1.3): "nearest", "trilinear", "trilinear-manual" or "hybrid". Hardware
+   * trilinear: faster and more accurate than the paper's hybrid on every view measured (docs/performance.md).
+   */
+  interpolation: enumOption<InterpolationMode>("trilinear", Object.keys(INTERPOLATION_CODES) as InterpolationMode[]),
+  /** s of Eq. 9, an integer 1–64: every s-th sample is trilinear, the ones between are linear in the two trilinear anchors. */
+  hybridSpacing: integerOption(3, 1, 64),
+  /** Distance between samples along a ray, voxels of the level shown (0.01–16). */
+  stepVoxels: numberOption(0.5, 0.01, 16),
+  /** Most samples one ray takes (1–4096); longer rays take longer steps (opacity is corrected for it). */
+  maximumSamples: integerOption(256, 1, 4096),
+  /** Front-to-back compositing stops once accumulated opacity reaches this, (0, 1]; 1 never stops early. */
+  earlyTerminationAlpha: numberOption(0.98, 0, 1, "(]"),
+  /** Offset each pixel's first sample by a per-pixel hash of up to one step, trading banding for noise. */
+  jitter: booleanOption(false),
+  /** Data heights are multiplied by this before drawing (the paper exaggerates); then by scene.verticalExaggeration. */
+  heightExaggeration: HEIGHT_EXAGGERATION_OPTION,
+  /** Colour ramp, red high through blue low as in the paper, positions in [0, 1] of `valueRange`. Re-uploads 1 KiB. */
+  colorStops: stopsOption<ColorStop>(
+    Object.freeze([
+      { position: 0, color: [0.0, 0.0, 1.0] },
+      { position: 0.25, color: [0.0, 0.75, 1.0] },
+      { position: 0.5, color: [0.0, 1.0, 0.0] },
+      { position: 0.75, color: [1.0, 1.0, 0.0] },
+      { position: 1, color: [1.0, 0.0, 0.0] },
+    ] as const),
+    "color",
+  ),
+  /** Opacity per voxel of path length, so calm air is clear and the eyewall dense. Re-uploads 1 KiB. */
+  opacityStops: stopsOption<OpacityStop>(
+    Object.freeze([
+      { position: 0, opacity: 0 },
+      { position: 0.3, opacity: 0.02 },
+      { position: 1, opacity: 0.35 },
+    ]),
+    "opacity",
+  ),
+  /** [min, max] in the variable's units mapped onto the stops; default (undefined here) the variable's [min, max]. */
+  valueRange: valueRangeOption,
+  /** Sections, degrees and data metres; {} (the default) draws the whole domain. */
+  clip: clipOption,
+  /** Sobel edge enhancement: off, threshold 0.3 (Sobel magnitude of opacity, 0–8), strength 0.8 (0–1), white. */
+  edges: edgesOption,
+  /** Gradient silhouettes: off, strength 0.6 (0–1), exponent 2 (0.1–64). */
+  silhouette: silhouetteOption,
+  /** Accumulated opacity, in (0, 1), where pick() reports the point. */
+  pickOpacity: numberOption(0.1, 0, 1, "()"),
+  /** Fused: particles in front are seen whole, inside the eye through the volume before them, behind it dimmed. */
+  fusion: booleanOption(true),
+  /** λ of Eq. 12, 0–1. 0: a particle behind the volume is dimmed by the volume's full opacity (physically right); 1: not at all. */
+  fusionLambda: numberOption(0, 0, 1),
+});
+
+/** The defaults of {@link TyphoonVolumeOptions}, read off {@link VOLUME_OPTIONS} (meaning and range there). */
+export const VOLUME_DEFAULTS: Readonly<VolumeOptionValues> = defaultsOf(VOLUME_OPTIONS);

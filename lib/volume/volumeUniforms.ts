@@ -1,28 +1,15 @@
 /**
  * The uniform values of the volume's passes, held in one object that is
  * filled each frame from the layout and options (no allocation), and the two
- * uniform maps Cesium reads them through.
+ * uniform maps Cesium reads them through. The option uniforms are read from the
+ * primitive's one resolved options object.
  */
 import { Cartesian2, Cartesian3, Cartesian4 } from "cesium";
 import type { Texture, Texture3D } from "../cesium/types";
 import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
-import { HEIGHT_TABLE_SIZE } from "./volumeDefaults";
+import { parseColor } from "./transferFunction";
+import { HEIGHT_TABLE_SIZE, type EdgeOptions, type ResolvedVolumeOptions } from "./volumeDefaults";
 import type { VolumeLayout } from "./volumeLayout";
-
-/** The march settings the shader reads, in the units of {@link VOLUME_DEFAULTS}. */
-export interface MarchUniformInput {
-  stepVoxels: number;
-  earlyTerminationAlpha: number;
-  hybridSpacing: number;
-  jitter: boolean;
-  maximumSamples: number;
-  valueRange: readonly [number, number];
-  silhouetteStrength: number;
-  silhouetteExponent: number;
-  edgeThreshold: number;
-  edgeStrength: number;
-  edgeColor: readonly number[];
-}
 
 /** Uniform values of both passes, refreshed in place each frame. */
 export class VolumeUniforms {
@@ -109,20 +96,29 @@ export class VolumeUniforms {
     Cartesian3.fromElements(layout.size[0], layout.size[1], layout.size[2], this.volumeSize);
   }
 
-  /** Copies the march, transfer-function range, silhouette and edge settings. */
-  setMarch(input: MarchUniformInput): void {
+  /** Copies the march, transfer-function range, silhouette and edge settings from the resolved options. */
+  setOptions(options: Readonly<ResolvedVolumeOptions>): void {
     Cartesian4.fromElements(
-      input.stepVoxels,
-      input.earlyTerminationAlpha,
-      input.hybridSpacing,
-      input.jitter ? 1 : 0,
+      options.stepVoxels,
+      options.earlyTerminationAlpha,
+      options.hybridSpacing,
+      options.jitter ? 1 : 0,
       this.march,
     );
-    this.maximumSamples = input.maximumSamples;
-    const [min, max] = input.valueRange;
+    this.maximumSamples = options.maximumSamples;
+    const [min, max] = options.valueRange;
     Cartesian2.fromElements(min, 1 / (max - min), this.valueRange);
-    Cartesian2.fromElements(input.silhouetteStrength, input.silhouetteExponent, this.silhouette);
-    Cartesian2.fromElements(input.edgeThreshold, input.edgeStrength, this.edge);
-    Cartesian3.fromElements(input.edgeColor[0], input.edgeColor[1], input.edgeColor[2], this.edgeColor);
+    const { silhouette, edges } = options;
+    Cartesian2.fromElements(silhouette.strength, silhouette.exponent, this.silhouette);
+    Cartesian2.fromElements(edges.threshold, edges.strength, this.edge);
+    // A CSS colour is parsed once per new value, not per frame.
+    if (edges.color !== this.parsedEdgeColor) {
+      parseColor(edges.color, "edges.color", this.edgeRgb);
+      this.parsedEdgeColor = edges.color;
+    }
+    Cartesian3.fromElements(this.edgeRgb[0], this.edgeRgb[1], this.edgeRgb[2], this.edgeColor);
   }
+
+  private parsedEdgeColor: EdgeOptions["color"] | undefined;
+  private readonly edgeRgb = [1, 1, 1];
 }

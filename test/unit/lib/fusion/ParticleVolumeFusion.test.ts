@@ -1,13 +1,13 @@
 import { BoundingSphere, Cartesian3, DeveloperError, JulianDate, SceneMode } from "cesium";
 import type { DrawCommand, FrameState } from "../../../../lib/cesium/types";
 import { FUSION_PASS } from "../../../../lib/cesium/commands";
-import { drawnHeightMap, DEFAULT_HEIGHT_EXAGGERATION } from "../../../../lib/fusion/drawnHeight";
+import { drawnHeightMap, DEFAULT_HEIGHT_EXAGGERATION } from "../../../../lib/geometry/drawnHeight";
 import { ParticleVolumeFusion } from "../../../../lib/fusion/ParticleVolumeFusion";
 import { TyphoonField } from "../../../../lib/field/TyphoonField";
 import { WindParticlePrimitive } from "../../../../lib/particles/WindParticlePrimitive";
 import { PARTICLE_DEFAULTS } from "../../../../lib/particles/particleOptions";
 import { TyphoonVolumePrimitive } from "../../../../lib/volume/TyphoonVolumePrimitive";
-import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeDefaults";
+import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeOptions";
 import { goodManifest, response } from "../support/tileSet";
 
 function frameState(frameNumber: number, context: object = {}): FrameState {

@@ -1,6 +1,8 @@
 // The primitive's contract without a GPU: clear errors for a field without wind, bad options, no WebGL2 and no
-// float render targets; nothing done in pick passes or while hidden; destroy() is final.
-import { DeveloperError, JulianDate, RuntimeError } from "cesium";
+// float render targets; nothing done in pick passes, while hidden or outside 3D; destroy() is final.
+import { jest } from "@jest/globals";
+import { DeveloperError, JulianDate, RuntimeError, SceneMode } from "cesium";
+import type { FrameState } from "../../../../lib/cesium/types";
 import { TyphoonField } from "../../../../lib/field/TyphoonField";
 import { WindParticlePrimitive } from "../../../../lib/particles/WindParticlePrimitive";
 import { goodManifest, response } from "../support/tileSet";
@@ -13,15 +15,20 @@ async function fieldWith(variables: string[]): Promise<TyphoonField> {
   return TyphoonField.fromUrl("https://example.test/set/manifest.json", { fetch });
 }
 
-function frameState(context: object, passes: object = { render: true, pick: false, depth: false }) {
+function frameState(
+  context: object,
+  passes: object = { render: true, pick: false, depth: false },
+  mode: SceneMode = SceneMode.SCENE3D,
+): FrameState {
   return {
     context,
     passes,
-    commandList: [] as unknown[],
+    mode,
+    commandList: [],
     time: JulianDate.fromIso8601("2017-08-22T01:00:00Z"),
     frameNumber: 1,
     afterRender: [],
-  };
+  } as unknown as FrameState;
 }
 
 test("a field without u and v is refused, naming what it has", async () => {
@@ -36,7 +43,7 @@ test("invalid options are refused in the constructor and in setOptions, naming t
   expect(() => new WindParticlePrimitive({ field, integrator: "rk5" as never })).toThrow(/integrator must be/);
   expect(() => new WindParticlePrimitive({ field, levels: [3] })).toThrow(/levels must be .* in \[0, 2\]/);
   const particles = new WindParticlePrimitive({ field, particleCount: 64 });
-  expect(() => particles.setOptions({ trailLength: 100 })).toThrow(/trailLength must be a whole number in \[2, 64\]/);
+  expect(() => particles.setOptions({ trailLength: 100 })).toThrow(/trailLength must be an integer in \[2, 64\]/);
   // A refused setOptions changes nothing.
   expect(() => particles.setOptions({ widthPx: 3, particleCount: -1 })).toThrow(/particleCount/);
   expect(particles.options.widthPx).toBe(1.5);
@@ -75,4 +82,30 @@ test("destroy() is final and idempotent", async () => {
   expect(particles.destroy()).toBeUndefined();
   expect(() => particles.update(frameState({ webgl2: true }))).toThrow(/was destroyed/);
   expect(() => particles.setOptions({ widthPx: 2 })).toThrow(/was destroyed/);
+});
+
+test("outside 3D (2D, Columbus view, a morph) nothing is pushed or simulated, nothing throws, and it warns once", async () => {
+  const field = await fieldWith(["u", "v"]);
+  const particles = new WindParticlePrimitive({ field });
+  const fieldSpy = jest.spyOn(field, "getVolumeTextures");
+  const warn = jest.spyOn(console, "warn").mockImplementation(() => undefined);
+  try {
+    // A context that would fail every check: outside 3D nothing may reach it.
+    for (const mode of [SceneMode.SCENE2D, SceneMode.COLUMBUS_VIEW, SceneMode.MORPHING, SceneMode.SCENE2D]) {
+      const state = frameState({ webgl2: false }, undefined, mode);
+      expect(() => particles.update(state)).not.toThrow();
+      expect(state.commandList).toEqual([]);
+    }
+    expect(fieldSpy).not.toHaveBeenCalled();
+    expect(particles.stepCount).toBe(0);
+    expect(warn).toHaveBeenCalledTimes(1);
+    expect(String(warn.mock.calls[0][0])).toMatch(/WindParticlePrimitive: 2D is not drawn yet.*3D only/);
+    // Another instance warns once too: the warning is per primitive.
+    new WindParticlePrimitive({ field }).update(frameState({ webgl2: false }, undefined, SceneMode.COLUMBUS_VIEW));
+    expect(warn).toHaveBeenCalledTimes(2);
+    expect(String(warn.mock.calls[1][0])).toMatch(/Columbus view/);
+  } finally {
+    warn.mockRestore();
+    fieldSpy.mockRestore();
+  }
 });

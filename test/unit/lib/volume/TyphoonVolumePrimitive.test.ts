@@ -3,7 +3,7 @@ import { DeveloperError, JulianDate, SceneMode } from "cesium";
 import { TyphoonField } from "../../../../lib/field/TyphoonField";
 import { WEBGL2_REQUIRED_MESSAGE } from "../../../../lib/cesium/capabilities";
 import { TyphoonVolumePrimitive } from "../../../../lib/volume/TyphoonVolumePrimitive";
-import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeDefaults";
+import { VOLUME_DEFAULTS, VOLUME_OPTIONS } from "../../../../lib/volume/volumeOptions";
 import { raymarchDefines, sameKey } from "../../../../lib/volume/volumeShaders";
 import type { FrameState } from "../../../../lib/cesium/types";
 import { goodManifest, response } from "../support/tileSet";
@@ -16,13 +16,15 @@ async function makeField(): Promise<TyphoonField> {
 }
 
 /** A frame state with nothing behind it: enough to see what update() does before it touches the GPU. */
-function frameState(overrides: { webgl2?: boolean; render?: boolean; pick?: boolean } = {}): FrameState {
+function frameState(
+  overrides: { webgl2?: boolean; render?: boolean; pick?: boolean; mode?: SceneMode } = {},
+): FrameState {
   return {
     context: { webgl2: overrides.webgl2 ?? true, drawingBufferWidth: 96, drawingBufferHeight: 72 },
     commandList: [],
     passes: { render: overrides.render ?? true, pick: overrides.pick ?? false, depth: false },
     time: JulianDate.fromIso8601("2017-08-22T01:00:00Z"),
-    mode: SceneMode.SCENE3D,
+    mode: overrides.mode ?? SceneMode.SCENE3D,
     verticalExaggeration: 1,
     verticalExaggerationRelativeHeight: 0,
   } as unknown as FrameState;
@@ -53,7 +55,10 @@ describe("TyphoonVolumePrimitive options", () => {
     [{ stepVoxels: -1 }, /stepVoxels must be a number/],
     [{ maximumSamples: 2.5 }, /maximumSamples must be an integer/],
     [{ earlyTerminationAlpha: 0 }, /earlyTerminationAlpha must be a number in \(0, 1\], got 0/],
-    [{ heightExaggeration: 0 }, /heightExaggeration/],
+    // The height mapping's one range, shared with the particles (lib/geometry/drawnHeight.ts).
+    [{ heightExaggeration: 0 }, /heightExaggeration must be a number in \[0.001, 10000\], got 0/],
+    [{ pickOpacity: 1 }, /pickOpacity must be a number in \(0, 1\), got 1/],
+    [{ show: "yes" }, /show must be true or false, got "yes"/],
     [{ valueRange: [5, 1] }, /valueRange must be \[min, max\] with finite min < max, got \[5,1\]/],
     [{ clip: { south: 30, north: 10 } }, /clip.north must be ≥ clip.south \(30\), got 10/],
     [{ clip: { top: 3 } }, /clip.top/],
@@ -74,6 +79,22 @@ describe("TyphoonVolumePrimitive options", () => {
     expect(() => (volume.clip = { minimumHeightM: 5000, maximumHeightM: 1000 })).toThrow(/clip.maximumHeightM/);
     volume.edges = { enabled: true };
     expect(volume.edges).toEqual({ ...VOLUME_DEFAULTS.edges, enabled: true });
+  });
+
+  test("every option is a property read from one resolved object, checked against VOLUME_OPTIONS", () => {
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u", pickOpacity: 0.5, stepVoxels: 2 });
+    for (const name of Object.keys(VOLUME_OPTIONS).filter((n) => n !== "valueRange")) {
+      const given = name === "pickOpacity" ? 0.5 : name === "stepVoxels" ? 2 : VOLUME_DEFAULTS[name as "show"];
+      expect(volume[name as keyof TyphoonVolumePrimitive]).toEqual(name === "variable" ? "u" : given);
+    }
+    volume.pickOpacity = 0.2;
+    expect(volume.pickOpacity).toBe(0.2);
+    volume.silhouette = { strength: 0.1 };
+    expect(volume.silhouette).toEqual({ ...VOLUME_DEFAULTS.silhouette, strength: 0.1 });
+    expect(() => (volume.silhouette = { exponent: 100 })).toThrow(
+      /silhouette.exponent must be a number in \[0.1, 64\]/,
+    );
+    expect(volume.silhouette.strength).toBe(0.1);
   });
 
   test("earlyTerminationAlpha 1 (never early) is allowed", () => {
@@ -124,11 +145,39 @@ describe("TyphoonVolumePrimitive.update", () => {
     spy.mockRestore();
   });
 
-  test("destroy() is idempotent and isDestroyed() reports it", () => {
+  test("outside 3D (2D, Columbus view, a morph) it pushes nothing, asks the field nothing, warns once, never throws", () => {
+    const spy = jest.spyOn(field, "getVolumeTextures");
+    const warn = jest.spyOn(console, "warn").mockImplementation(() => undefined);
+    try {
+      const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
+      // A context without WebGL2 would throw in 3D: outside it nothing reaches the capability check.
+      for (const mode of [SceneMode.COLUMBUS_VIEW, SceneMode.SCENE2D, SceneMode.MORPHING, SceneMode.COLUMBUS_VIEW]) {
+        const state = frameState({ mode, webgl2: false });
+        expect(() => volume.update(state)).not.toThrow();
+        expect(state.commandList).toEqual([]);
+      }
+      expect(spy).not.toHaveBeenCalled();
+      expect(warn).toHaveBeenCalledTimes(1);
+      expect(String(warn.mock.calls[0][0])).toMatch(/TyphoonVolumePrimitive: Columbus view is not drawn yet.*3D only/);
+      // The warning is per instance, and 3D goes on as before.
+      new TyphoonVolumePrimitive({ field, variable: "u" }).update(frameState({ mode: SceneMode.SCENE2D }));
+      expect(warn).toHaveBeenCalledTimes(2);
+      expect(() => volume.update(frameState({ webgl2: false }))).toThrow(WEBGL2_REQUIRED_MESSAGE);
+    } finally {
+      warn.mockRestore();
+      spy.mockRestore();
+    }
+  });
+
+  test("destroy() is idempotent and final: update(), setters and pick() throw after it, as Cesium's objects do", () => {
     const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
     expect(volume.destroy()).toBeUndefined();
     expect(volume.isDestroyed()).toBe(true);
     expect(volume.destroy()).toBeUndefined();
+    expect(() => volume.update(frameState())).toThrow(DeveloperError);
+    expect(() => volume.update(frameState())).toThrow("TyphoonVolumePrimitive.update: this primitive was destroyed.");
+    expect(() => (volume.stepVoxels = 1)).toThrow(/stepVoxels: this primitive was destroyed/);
+    expect(() => volume.pick({ x: 1, y: 1 } as never)).toThrow(/pick: this primitive was destroyed/);
   });
 });
 

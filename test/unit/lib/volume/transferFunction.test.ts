@@ -1,6 +1,7 @@
 import { DeveloperError } from "cesium";
 import { buildTransferFunction, checkStops, lookupTransferFunction } from "../../../../lib/volume/transferFunction";
-import { TRANSFER_FUNCTION_SIZE, VOLUME_DEFAULTS } from "../../../../lib/volume/volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeDefaults";
+import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeOptions";
 
 describe("transfer function", () => {
   const table = new Uint8Array(TRANSFER_FUNCTION_SIZE * 4);
