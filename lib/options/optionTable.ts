@@ -9,12 +9,16 @@
 import { DeveloperError } from "cesium";
 
 /**
- * One option: its default and its check. `check` returns the value to keep (it may normalise, e.g. merge a partial
- * object into `previous`) or throws through {@link fail}. `context` is what a check needs beyond the value (the
- * field's height count, its variables); `previous` is the value in effect (the default in a constructor).
+ * One option: its default and its check.
  */
 export interface OptionSpec<T, C = unknown> {
+  /** The value used when the option is left out. */
   readonly default: T;
+  /**
+   * Returns the value to keep (it may normalise, e.g. merge a partial object into `previous`) or throws a
+   * DeveloperError through `fail`. `name` and `who` go into the message; `context` is what a check needs beyond the
+   * value (the field's height count, its variables); `previous` is the value in effect (the default in a constructor).
+   */
   readonly check: (value: unknown, name: string, who: string, context: C, previous: T) => T;
 }
 

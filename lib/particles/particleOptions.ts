@@ -74,9 +74,6 @@ export const PARTICLE_LIMITS = Object.freeze({
   maximumLevels: 16,
 });
 
-/** What a particle option's check needs beyond the value: the field's number of height levels. */
-type HeightCount = number;
-
 const lifetimeOption: OptionSpec<readonly [number, number], unknown> = {
   default: Object.freeze([7200, 21600]) as readonly [number, number],
   check: (v, name, who) => {
@@ -91,7 +88,7 @@ const lifetimeOption: OptionSpec<readonly [number, number], unknown> = {
   },
 };
 
-const levelsOption: OptionSpec<readonly number[], HeightCount> = {
+const levelsOption: OptionSpec<readonly number[], number> = {
   default: Object.freeze([0]) as readonly number[],
   check: (v, name, who, heightCount) => {
     const ok =
@@ -144,10 +141,10 @@ const clockOption: OptionSpec<() => number, unknown> = {
 
 /**
  * Every option of {@link WindParticleOptions}: its default and its accepted values, in one table that the
- * constructor and `setOptions` check against; docs/particles.md mirrors it. "Simulated" time is the time of the wind
+ * constructor and `setOptions` check against (the checks' context is the field's number of height levels); docs/particles.md mirrors it. "Simulated" time is the time of the wind
  * field; "rendered" time is wall-clock time on screen.
  */
-export const PARTICLE_OPTIONS: OptionTable<ResolvedParticleOptions, HeightCount> = Object.freeze({
+export const PARTICLE_OPTIONS: OptionTable<ResolvedParticleOptions, number> = Object.freeze({
   /** Draw and advance the particles. While false nothing is simulated or drawn. */
   show: booleanOption(true),
   /** Number of particles, 1 … 2²⁰. Changing it reallocates the state textures and respawns every particle. */
