@@ -4,7 +4,8 @@
 // the depth test lets only nearer fragments through, so it ends as the nearest particle's depth. Hidden where
 // the globe is in front: its depth texture holds the globe also when depthTestAgainstTerrain is off, and the
 // copied scene depth does not then. Nearly transparent fragments (the oldest ends of trails) are dropped.
-// Needs LOG_DEPTH defined when the scene uses a logarithmic depth buffer (written by czm_writeLogDepth).
+// Needs LOG_DEPTH defined when the scene uses a logarithmic depth buffer (written by czm_writeLogDepth), and the
+// chunk glsl/common/depthPacking.chunk.glsl before it.
 in vec4 v_color;
 
 layout(location = 1) out vec4 out_particleDepth;
@@ -30,10 +31,7 @@ void main() {
     discard;
   }
   out_FragColor = vec4(v_color.rgb * v_color.a, v_color.a);
-  // Unpacked by glsl/fusion/fusion.glsl: 24 bits, high byte in r.
-  float depth24 = floor(clamp(fragmentDepth(), 0.0, 1.0) * 16777215.0);
-  float high = floor(depth24 / 65536.0);
-  float middle = floor((depth24 - high * 65536.0) / 256.0);
-  out_particleDepth = vec4(high, middle, depth24 - high * 65536.0 - middle * 256.0, 255.0) / 255.0;
+  // Unpacked by glsl/fusion/fusion.chunk.glsl.
+  out_particleDepth = packDepth24(fragmentDepth());
   czm_writeLogDepth();
 }

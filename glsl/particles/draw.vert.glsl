@@ -3,7 +3,8 @@
 // trail ring buffer (Fig. 12(2)), fading with the age of the points (Fig. 12(3)) and coloured by speed
 // (Fig. 12(4)). Widths are in pixels: corners are offset in window space, after projection.
 // Needs defined before it: TRAIL_LENGTH (stored points), SUBDIVISIONS (quads per trail segment: 1, or more
-// with SMOOTH_TRAILS, which follows piecewise quadratic Bezier curves through the points, Eq. 11).
+// with SMOOTH_TRAILS, which follows piecewise quadratic Bezier curves through the points, Eq. 11);
+// ELLIPSOID_A, ELLIPSOID_B (semi-axes, metres, from lib/shaders/ellipsoid.ts).
 // One instance per particle, of 1 + TRAIL_LENGTH * SUBDIVISIONS quads: gl_VertexID / 6 names the quad, a_corner
 // = (end 0/1, side -1/+1) its corner. (An instance per quad costs per instance: on SwiftShader that was most of
 // the draw, docs/performance.md.)
@@ -29,34 +30,35 @@ uniform vec2 u_heightMap;
 
 out vec4 v_color;
 
-const vec3 WGS84_RADII_SQUARED = vec3(6378137.0 * 6378137.0, 6378137.0 * 6378137.0, 6356752.3142451793 * 6356752.3142451793);
+const vec3 RADII_SQUARED = vec3(ELLIPSOID_A * ELLIPSOID_A, ELLIPSOID_A * ELLIPSOID_A, ELLIPSOID_B * ELLIPSOID_B);
 
 ivec2 particleTexel;
 float particleBirth;
 
-vec3 toWorld(vec3 lonLatHeight) {
+// World (ECEF) position of a particle point: (lon deg, lat deg, data height m), on the drawn height.
+vec3 toPositionWC(vec3 lonLatHeight) {
   float lon = radians(lonLatHeight.x);
   float lat = radians(lonLatHeight.y);
   vec3 normal = vec3(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
-  vec3 k = WGS84_RADII_SQUARED * normal;
+  vec3 k = RADII_SQUARED * normal;
   float gamma = sqrt(dot(normal, k));
   return k / gamma + normal * (lonLatHeight.z * u_heightMap.x + u_heightMap.y);
 }
 
 // Point j of the particle's polyline: 0 = the current position, j >= 1 = the j-th newest stored point.
-bool pointAt(int j, out vec3 worldPosition) {
+bool pointAt(int j, out vec3 positionWC) {
   if (j == 0) {
-    worldPosition = toWorld(texelFetch(u_position, particleTexel, 0).xyz);
+    positionWC = toPositionWC(texelFetch(u_position, particleTexel, 0).xyz);
     return true;
   }
   int slot = int(mod(u_headSlot - float(j - 1) + float(TRAIL_LENGTH), float(TRAIL_LENGTH)));
   vec4 point = texelFetch(u_trail, particleTexel + ivec2(0, slot * int(u_textureHeight)), 0);
-  worldPosition = toWorld(point.xyz);
+  positionWC = toPositionWC(point.xyz);
   return point.w == particleBirth;
 }
 
-vec4 toClip(vec3 worldPosition) {
-  return czm_projection * (czm_modelViewRelativeToEye * vec4(worldPosition - czm_viewerPositionWC, 1.0));
+vec4 toClip(vec3 positionWC) {
+  return czm_projection * (czm_modelViewRelativeToEye * vec4(positionWC - czm_viewerPositionWC, 1.0));
 }
 
 vec3 bezier(vec3 a, vec3 control, vec3 b, float t) {

@@ -1,6 +1,8 @@
 // Wind at a point and time from the field's two bracketing level textures (Eq. 13), with the metric
 // conversion of wind (m/s) into degrees per second. Shared by the three integrators and the update pass.
-// Needs defined before it: HEIGHT_COUNT (levels in field.grid.heights); VERTICAL_MOTION to integrate w.
+// Needs defined before it: HEIGHT_COUNT (levels in field.grid.heights); EARTH_RADIUS_M (metres) and
+// MINIMUM_COS_LATITUDE (the pole guard, cos 89 degrees), from lib/particles/integrators.ts, so the GPU and its
+// CPU twin share them; VERTICAL_MOTION to integrate w.
 // Texture x runs west -> east over the level's cells, y south -> north, z over the irregular heights, so a
 // height becomes z through the u_heightsM lookup. NaN texels are missing data.
 
@@ -17,10 +19,6 @@ uniform vec4 u_boundsDeg;
 // 1.0 when the domain spans all longitudes.
 uniform float u_periodic;
 uniform float u_heightsM[HEIGHT_COUNT];
-
-const float EARTH_RADIUS_M = 6371000.0;
-// cos(89 degrees): the pole guard of the metric conversion (integrators.ts MINIMUM_COS_LATITUDE).
-const float MINIMUM_COS_LATITUDE = 0.0174524064;
 
 // NaN compares false with everything; written this way so no compiler folds an isnan() away.
 bool isMissing(float x) {

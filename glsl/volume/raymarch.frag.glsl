@@ -11,15 +11,11 @@
 //
 // Expects, defined before it (from lib/volume/volumeShaders.ts):
 //   INTERPOLATION_NEAREST/TRILINEAR/TRILINEAR_MANUAL/HYBRID (codes), INTERPOLATION (one of them)
-//   HEIGHT_TABLE_SIZE, TRANSFER_FUNCTION_SIZE, ELLIPSOID_* (see shell.glsl)
+//   HEIGHT_TABLE_SIZE, TRANSFER_FUNCTION_SIZE, ELLIPSOID_* (see shell.chunk.glsl)
 //   optional SILHOUETTE, FUSION, FUSION_EDGES; LOG_DEPTH_READ_ONLY with log depth
-// and glsl/common/shell.glsl, glsl/volume/sampling.glsl and glsl/fusion/fusion.glsl (FUSION) included after
-// the uniforms below.
+// and, in this order, the chunks glsl/common/shell.chunk.glsl, glsl/volume/sampling.chunk.glsl and with FUSION
+// glsl/common/depthPacking.chunk.glsl and glsl/fusion/fusion.chunk.glsl.
 
-uniform sampler3D u_volume0;
-uniform sampler3D u_volume1;
-uniform float u_timeWeight;
-uniform vec3 u_volumeSize;
 uniform sampler2D u_table;
 // (minimum value, 1 / (maximum - minimum)).
 uniform vec2 u_valueRange;
@@ -37,11 +33,6 @@ uniform float u_maximumSamples;
 // (strength, exponent).
 uniform vec2 u_silhouette;
 
-#include_shell
-#include_sampling
-#ifdef FUSION
-#include_fusion
-#endif
 #ifdef FUSION_EDGES
 layout(location = 1) out vec4 out_volumeOpacity;
 #endif
@@ -69,10 +60,10 @@ float heightTableAt(int i) {
 // Texture coordinates of a world point: longitude/latitude from the cell edges, height
 // through the table (data heights are irregular).
 vec3 volumeCoordinates(vec3 positionWC) {
-    vec3 g = shellGeodetic(positionWC);
-    float u = shellLongitudeOffset(g.x, u_data.x, u_data.z) / u_data.z;
-    float v = (g.y - u_data.y) / u_data.w;
-    float dataHeightM = (g.z - u_heightMap.y) / u_heightMap.x;
+    vec3 geodetic = shellGeodetic(positionWC);
+    float u = shellLongitudeOffset(geodetic.x, u_data.x, u_data.z) / u_data.z;
+    float v = (geodetic.y - u_data.y) / u_data.w;
+    float dataHeightM = (geodetic.z - u_heightMap.y) / u_heightMap.x;
     float x = clamp((dataHeightM - u_heightMap.z) * u_heightMap.w, 0.0, 1.0) * float(HEIGHT_TABLE_SIZE - 1);
     int i = min(HEIGHT_TABLE_SIZE - 2, int(floor(x)));
     float level = mix(heightTableAt(i), heightTableAt(i + 1), x - float(i));

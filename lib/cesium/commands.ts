@@ -52,7 +52,7 @@ export function createFusionStep(
   step.boundingVolume = boundingVolume;
   step.cull = true;
   step.occlude = true;
-  // Every frustum: each one composites the part of the rays inside it (see glsl/fusion/fusion.glsl).
+  // Every frustum: each one composites the part of the rays inside it (see glsl/fusion/fusion.chunk.glsl).
   step.executeInClosestFrustum = false;
   step.execute = run;
   return step;

@@ -2,7 +2,7 @@
  * The shared depth framebuffer of the paper's section 3.3, and a copy of the
  * scene's depth beside it. The particles draw into the first: attachment 0 holds
  * their premultiplied colour, attachment 1 the nearest particle's depth packed in
- * 24 bits (alpha 1 where a particle was drawn), and its DEPTH24_STENCIL8
+ * 24 bits (glsl/common/depthPacking.chunk.glsl; alpha 1 where a particle was drawn), and its DEPTH24_STENCIL8
  * attachment starts as a copy of the scene's depth, so that opaque things hide
  * the particles behind them. The second holds the scene's depth alone, where the
  * volume's rays end. Sized to the drawing buffer; remade when that changes

@@ -34,11 +34,11 @@ import type {
   FrameState,
   PassState,
   RenderState as RenderStateType,
-  ShaderProgram as ShaderProgramType,
   Texture,
 } from "../cesium/types";
-import fullscreenVertex from "../../glsl/common/fullscreen.vert.glsl";
 import presentFragment from "../../glsl/fusion/present.frag.glsl";
+import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
+import { ProgramCache } from "../shaders/shaderKey";
 import { FusionFramebuffer } from "./FusionFramebuffer";
 
 /** A volume's part in a fused frame. */
@@ -57,6 +57,18 @@ export interface FusionResourceCounts {
 }
 
 const defaults = new WeakMap<object, ParticleVolumeFusion>();
+
+/** The present pass's program (nothing in it varies). */
+function createPresentProgram(context: Context) {
+  return ShaderProgram.fromCache({
+    context,
+    vertexShaderSource: new ShaderSource({ sources: [FULLSCREEN_VERTEX_SHADER] }),
+    fragmentShaderSource: new ShaderSource({ sources: [presentFragment] }),
+    attributeLocations: FULLSCREEN_ATTRIBUTES,
+  });
+}
+
+const PRESENT_SHADER_KEY = Object.freeze({});
 
 /** The shared depth framebuffer and the per-frame fusion step (see the file comment). */
 export class ParticleVolumeFusion {
@@ -81,7 +93,7 @@ export class ParticleVolumeFusion {
   private users = 0;
   private clearCommand: InstanceType<typeof ClearCommand> | undefined;
   private presentCommand: DrawCommandType | undefined;
-  private presentProgram: ShaderProgramType | undefined;
+  private readonly presentPrograms = new ProgramCache(createPresentProgram);
   private presentState: RenderStateType | undefined;
 
   /** The particles' premultiplied colour of the frustum being drawn (undefined before the first fused frame). */
@@ -125,7 +137,7 @@ export class ParticleVolumeFusion {
   /** The resources alive now. */
   counts(): FusionResourceCounts {
     const { textures, framebuffers } = this.target.resourceCount;
-    return { textures, framebuffers, programs: this.presentProgram === undefined ? 0 : 1 };
+    return { textures, framebuffers, programs: this.presentPrograms.built ? 1 : 0 };
   }
 
   private begin(frameState: FrameState, bounds: BoundingSphere): void {
@@ -169,18 +181,12 @@ export class ParticleVolumeFusion {
       depthMask: false,
       blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,
     });
-    this.presentProgram ??= ShaderProgram.fromCache({
-      context,
-      vertexShaderSource: new ShaderSource({ sources: [fullscreenVertex] }),
-      fragmentShaderSource: new ShaderSource({ sources: [presentFragment] }),
-      attributeLocations: { position: 0 },
-    });
     this.presentCommand ??= new DrawCommand({
       owner: this,
       pass: Pass.OPAQUE,
       uniformMap: { u_particleColor: () => this.target.colorTexture },
     });
-    this.presentCommand.shaderProgram = this.presentProgram;
+    this.presentCommand.shaderProgram = this.presentPrograms.get(context, PRESENT_SHADER_KEY);
     this.presentCommand.renderState = this.presentState;
     this.presentCommand.vertexArray = context.getViewportQuadVertexArray();
     return this.presentCommand;
@@ -188,7 +194,7 @@ export class ParticleVolumeFusion {
 
   private freeGpu(): void {
     this.target.destroy();
-    this.presentProgram = this.presentProgram?.destroy();
+    this.presentPrograms.destroy();
     if (this.presentState !== undefined) releaseRenderState(this.presentState);
     this.presentState = undefined;
     this.presentCommand = undefined;

@@ -26,13 +26,15 @@ import type {
   Context,
   DrawCommand as DrawCommandType,
   RenderState as RenderStateType,
-  ShaderProgram as ShaderProgramType,
   Texture as TextureType,
   VertexArray,
 } from "../cesium/types";
 import type { VolumeBounds } from "../field/fieldTypes";
+import depthPackingChunk from "../../glsl/common/depthPacking.chunk.glsl";
 import drawFrag from "../../glsl/particles/draw.frag.glsl";
 import drawVert from "../../glsl/particles/draw.vert.glsl";
+import { ellipsoidDefines } from "../shaders/ellipsoid";
+import { ProgramCache } from "../shaders/shaderKey";
 import { RAMP_TEXELS, rampToRgba } from "./colorRamp";
 import type { SpeedColorStop } from "./particleOptions";
 import type { ParticleTextures } from "./ParticleTextures";
@@ -48,6 +50,33 @@ function cornersOf(quads: number): Float32Array {
   const corners = new Float32Array(quads * QUAD_CORNERS.length);
   for (let q = 0; q < quads; q++) corners.set(QUAD_CORNERS, q * QUAD_CORNERS.length);
   return corners;
+}
+
+/** What changes the draw shader's text. */
+interface DrawShaderKey {
+  /** Points stored per particle. */
+  trailLength: number;
+  /** Bézier-smoothed trails ({@link SMOOTH_SUBDIVISIONS} quads per segment) or straight ones. */
+  smooth: boolean;
+  /** The scene's logarithmic depth buffer: the draw writes log depth itself. */
+  logDepth: boolean;
+}
+
+/** The draw program for `key`: the vertex stage places the quads, the fragment stage packs depth for fusion. */
+function createDrawProgram(context: Context, key: DrawShaderKey) {
+  const vertexDefines = [
+    `TRAIL_LENGTH ${key.trailLength}`,
+    `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`,
+    ...ellipsoidDefines(),
+  ];
+  if (key.smooth) vertexDefines.push("SMOOTH_TRAILS");
+  const depthDefines = key.logDepth ? ["LOG_DEPTH"] : [];
+  return ShaderProgram.fromCache({
+    context,
+    vertexShaderSource: new ShaderSource({ sources: [drawVert], defines: [...vertexDefines, ...depthDefines] }),
+    fragmentShaderSource: new ShaderSource({ sources: [depthPackingChunk, drawFrag], defines: depthDefines }),
+    attributeLocations: { a_corner: 0 },
+  });
 }
 
 /** The draw pass's uniform values, set by the primitive. */
@@ -69,10 +98,8 @@ export class DrawParameters {
 export class ParticleDraw {
   readonly params = new DrawParameters();
   readonly command: DrawCommandType;
-  private program: ShaderProgramType | undefined;
-  private builtTrailLength = 0;
-  private builtSmooth = false;
-  private builtLogDepth = false;
+  private readonly programs = new ProgramCache(createDrawProgram);
+  private readonly key: DrawShaderKey = { trailLength: 0, smooth: false, logDepth: false };
   private builtQuads = 0;
   private vertexArray: VertexArray | undefined;
   private rampTexture: TextureType | undefined;
@@ -147,24 +174,12 @@ export class ParticleDraw {
     bounds: VolumeBounds,
   ): void {
     this.textures = textures;
+    const key = this.key;
+    key.trailLength = textures.trailLength;
+    key.smooth = smooth;
+    key.logDepth = logDepth;
+    const program = this.programs.get(context, key);
     const subdivisions = smooth ? SMOOTH_SUBDIVISIONS : 1;
-    const stale =
-      textures.trailLength !== this.builtTrailLength || smooth !== this.builtSmooth || logDepth !== this.builtLogDepth;
-    if (stale || this.program === undefined) {
-      this.program?.destroy();
-      const vertexDefines = [`TRAIL_LENGTH ${textures.trailLength}`, `SUBDIVISIONS ${subdivisions}`];
-      if (smooth) vertexDefines.push("SMOOTH_TRAILS");
-      const depthDefines = logDepth ? ["LOG_DEPTH"] : [];
-      this.program = ShaderProgram.fromCache({
-        context,
-        vertexShaderSource: new ShaderSource({ sources: [drawVert], defines: [...vertexDefines, ...depthDefines] }),
-        fragmentShaderSource: new ShaderSource({ sources: [drawFrag], defines: depthDefines }),
-        attributeLocations: { a_corner: 0 },
-      });
-      this.builtTrailLength = textures.trailLength;
-      this.builtSmooth = smooth;
-      this.builtLogDepth = logDepth;
-    }
     const quads = 1 + textures.trailLength * subdivisions;
     if (this.vertexArray === undefined || quads !== this.builtQuads) {
       this.vertexArray?.destroy();
@@ -185,7 +200,7 @@ export class ParticleDraw {
     });
     this.updateBoundingSphere(bounds);
     const command = this.command;
-    command.shaderProgram = this.program;
+    command.shaderProgram = program;
     command.vertexArray = this.vertexArray;
     command.renderState = this.renderState;
     command.instanceCount = count;
@@ -214,12 +229,11 @@ export class ParticleDraw {
 
   /** Frees the program, vertex array, buffer, ramp texture and render state. */
   destroy(): void {
-    this.program?.destroy();
+    this.programs.destroy();
     // The vertex array destroys its buffer (Cesium's vertexArrayDestroyable).
     this.vertexArray?.destroy();
     this.rampTexture?.destroy();
     if (this.renderState !== undefined) releaseRenderState(this.renderState);
-    this.program = undefined;
     this.vertexArray = undefined;
     this.rampTexture = undefined;
     this.renderState = undefined;

@@ -4,18 +4,20 @@ import type {
   Context,
   DrawCommand as DrawCommandType,
   RenderState as RenderStateType,
-  ShaderProgram as ShaderProgramType,
   Texture,
   Texture3D,
 } from "../cesium/types";
 import eulerChunk from "../../glsl/particles/euler.chunk.glsl";
-import quadVert from "../../glsl/particles/quad.vert.glsl";
 import randomChunk from "../../glsl/particles/random.chunk.glsl";
 import rk2Chunk from "../../glsl/particles/rk2.chunk.glsl";
 import rk4Chunk from "../../glsl/particles/rk4.chunk.glsl";
 import trailFrag from "../../glsl/particles/trail.frag.glsl";
 import updateFrag from "../../glsl/particles/update.frag.glsl";
 import windChunk from "../../glsl/particles/wind.chunk.glsl";
+import { floatDefine } from "../shaders/floatDefine";
+import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
+import { ProgramCache } from "../shaders/shaderKey";
+import { EARTH_RADIUS_M, MINIMUM_COS_LATITUDE } from "./integrators";
 import type { ParticleIntegrator } from "./particleOptions";
 import { PARTICLE_LIMITS } from "./particleOptions";
 import type { ParticleTextures, StateSet } from "./ParticleTextures";
@@ -25,15 +27,45 @@ const INTEGRATOR_CHUNKS: Record<ParticleIntegrator, string> = { euler: eulerChun
 /** Places tried per respawn before a particle waits (unplaced) for the next step. */
 const SPAWN_ATTEMPTS = 4;
 
-/** Cesium's viewport quad vertex array binds these. */
-const QUAD_ATTRIBUTES = { position: 0, textureCoordinates: 1 };
-
 /** What changes the update shader's text; a change rebuilds it. */
 export interface UpdateShaderKey {
   readonly heightCount: number;
   readonly integrator: ParticleIntegrator;
   readonly verticalMotion: boolean;
 }
+
+/** The update pass's program for `key`: the chunks in dependency order, the pass last. */
+function createUpdateProgram(context: Context, key: UpdateShaderKey) {
+  return ShaderProgram.fromCache({
+    context,
+    vertexShaderSource: FULLSCREEN_VERTEX_SHADER,
+    fragmentShaderSource: new ShaderSource({
+      defines: [
+        `HEIGHT_COUNT ${key.heightCount}`,
+        `MAXIMUM_SPAWN_LEVELS ${PARTICLE_LIMITS.maximumLevels}`,
+        `SPAWN_ATTEMPTS ${SPAWN_ATTEMPTS}`,
+        // The CPU twin's constants (integrators.ts), so the GPU and the twin convert wind alike.
+        floatDefine("EARTH_RADIUS_M", EARTH_RADIUS_M),
+        floatDefine("MINIMUM_COS_LATITUDE", MINIMUM_COS_LATITUDE),
+        ...(key.verticalMotion ? ["VERTICAL_MOTION"] : []),
+      ],
+      sources: [randomChunk, windChunk, INTEGRATOR_CHUNKS[key.integrator], updateFrag],
+    }),
+    attributeLocations: FULLSCREEN_ATTRIBUTES,
+  });
+}
+
+/** The trail pass's program (nothing in it varies). */
+function createTrailProgram(context: Context) {
+  return ShaderProgram.fromCache({
+    context,
+    vertexShaderSource: FULLSCREEN_VERTEX_SHADER,
+    fragmentShaderSource: trailFrag,
+    attributeLocations: FULLSCREEN_ATTRIBUTES,
+  });
+}
+
+const TRAIL_SHADER_KEY = Object.freeze({});
 
 /** The update pass's uniform values, set by the primitive before each step. */
 export class StepParameters {
@@ -61,23 +93,23 @@ export class StepParameters {
 
 /**
  * The two simulation passes as DrawCommands with their own framebuffers: the update pass (three render targets,
- * Fig. 11) and the trail pass (one block of the trail ring buffer). Programs are rebuilt only when
- * {@link UpdateShaderKey} changes; render states only when the texture size or trail length does.
+ * Fig. 11) and the trail pass (one block of the trail ring buffer). The update pass owns the swap of the
+ * ping-pong pair ({@link queueStep}). Programs are rebuilt only when {@link UpdateShaderKey} changes; render
+ * states only when the texture size or trail length does.
  */
 export class SimulationPasses {
   readonly params = new StepParameters();
   readonly updateCommand: DrawCommandType;
   readonly trailCommand: DrawCommandType;
-  private updateProgram: ShaderProgramType | undefined;
-  private trailProgram: ShaderProgramType | undefined;
-  private readonly builtKey = { heightCount: 0, integrator: "", verticalMotion: false };
+  private readonly updatePrograms = new ProgramCache(createUpdateProgram);
+  private readonly trailPrograms = new ProgramCache(createTrailProgram);
   private updateRenderState: RenderStateType | undefined;
   private trailRenderStates: RenderStateType[] = [];
   private readonly builtSize = { width: 0, height: 0, trailLength: 0 };
-  /** The set the update pass reads, fixed when the step is queued (the swap happens before it runs). */
-  private source: StateSet | undefined;
-  /** The set the trail pass copies from: the one the update pass writes. */
-  private copied: StateSet | undefined;
+  /** The set the queued update pass reads, fixed when it is queued (the pair is swapped before it runs). */
+  private stateRead: StateSet | undefined;
+  /** The set the queued update pass writes: the state after the step, which the trail pass copies. */
+  private stateWrite: StateSet | undefined;
   private trailSlotOffset = 0;
   private textureWidth = 1;
 
@@ -87,9 +119,9 @@ export class SimulationPasses {
     this.updateCommand = new DrawCommand({
       owner,
       uniformMap: {
-        u_positionRead: tex(() => this.source?.position),
-        u_velocityRead: tex(() => this.source?.velocity),
-        u_stateRead: tex(() => this.source?.state),
+        u_positionRead: tex(() => this.stateRead?.position),
+        u_velocityRead: tex(() => this.stateRead?.velocity),
+        u_stateRead: tex(() => this.stateRead?.state),
         u_u0: tex(() => p.u0),
         u_u1: tex(() => p.u1),
         u_v0: tex(() => p.v0),
@@ -116,8 +148,8 @@ export class SimulationPasses {
     this.trailCommand = new DrawCommand({
       owner,
       uniformMap: {
-        u_position: tex(() => this.copied?.position),
-        u_state: tex(() => this.copied?.state),
+        u_position: tex(() => this.stateWrite?.position),
+        u_state: tex(() => this.stateWrite?.state),
         u_slotOffset: () => this.trailSlotOffset,
       },
     });
@@ -128,39 +160,8 @@ export class SimulationPasses {
    * the key changed; makes trailLength + 1 render states only when the sizes changed.
    */
   ensure(context: Context, textures: ParticleTextures, key: UpdateShaderKey): void {
-    const built = this.builtKey;
-    const stale =
-      built.heightCount !== key.heightCount ||
-      built.integrator !== key.integrator ||
-      built.verticalMotion !== key.verticalMotion;
-    if (stale || this.updateProgram === undefined) {
-      this.updateProgram?.destroy();
-      this.updateProgram = ShaderProgram.fromCache({
-        context,
-        vertexShaderSource: quadVert,
-        fragmentShaderSource: new ShaderSource({
-          defines: [
-            `HEIGHT_COUNT ${key.heightCount}`,
-            `MAXIMUM_SPAWN_LEVELS ${PARTICLE_LIMITS.maximumLevels}`,
-            `SPAWN_ATTEMPTS ${SPAWN_ATTEMPTS}`,
-            ...(key.verticalMotion ? ["VERTICAL_MOTION"] : []),
-          ],
-          sources: [randomChunk, windChunk, INTEGRATOR_CHUNKS[key.integrator], updateFrag],
-        }),
-        attributeLocations: QUAD_ATTRIBUTES,
-      });
-      built.heightCount = key.heightCount;
-      built.integrator = key.integrator;
-      built.verticalMotion = key.verticalMotion;
-      this.updateCommand.shaderProgram = this.updateProgram;
-    }
-    this.trailProgram ??= ShaderProgram.fromCache({
-      context,
-      vertexShaderSource: quadVert,
-      fragmentShaderSource: trailFrag,
-      attributeLocations: QUAD_ATTRIBUTES,
-    });
-    this.trailCommand.shaderProgram = this.trailProgram;
+    this.updateCommand.shaderProgram = this.updatePrograms.get(context, key);
+    this.trailCommand.shaderProgram = this.trailPrograms.get(context, TRAIL_SHADER_KEY);
     this.ensureRenderStates(textures);
     const quad = context.getViewportQuadVertexArray();
     this.updateCommand.vertexArray = quad;
@@ -185,16 +186,21 @@ export class SimulationPasses {
     this.updateCommand.renderState = this.updateRenderState;
   }
 
-  /** Points the update pass from `textures.read` to `textures.write`; the caller swaps right after. */
+  /**
+   * Points the update pass from the current state (`textures.read`) to the other set, and swaps the pair: the one
+   * place it is swapped. From this call on `textures.read` is the set this step writes, which the trail pass, the
+   * draw and read-back see (the commands run later in the frame, in the order they are queued).
+   */
   queueStep(textures: ParticleTextures): DrawCommandType {
-    this.source = textures.read;
-    this.updateCommand.framebuffer = textures.write.framebuffer;
+    this.stateRead = textures.read;
+    this.stateWrite = textures.write;
+    this.updateCommand.framebuffer = this.stateWrite.framebuffer;
+    textures.swap();
     return this.updateCommand;
   }
 
-  /** Points the trail pass at `slot`, copying from the set the queued step writes (`textures.read` after the swap). */
+  /** Points the trail pass at `slot`, copying from the set the step queued before it writes. */
   queueTrail(textures: ParticleTextures, slot: number): DrawCommandType {
-    this.copied = textures.read;
     this.trailSlotOffset = slot * textures.height;
     this.trailCommand.renderState = this.trailRenderStates[slot];
     this.trailCommand.framebuffer = textures.trailFramebuffer;
@@ -203,8 +209,8 @@ export class SimulationPasses {
 
   /** Drops references to textures that are about to be destroyed (a count or trail change). */
   forgetTextures(): void {
-    this.source = undefined;
-    this.copied = undefined;
+    this.stateRead = undefined;
+    this.stateWrite = undefined;
     this.updateCommand.framebuffer = undefined;
     this.trailCommand.framebuffer = undefined;
   }
@@ -219,10 +225,8 @@ export class SimulationPasses {
 
   /** Frees the programs and render states. */
   destroy(): void {
-    this.updateProgram?.destroy();
-    this.trailProgram?.destroy();
-    this.updateProgram = undefined;
-    this.trailProgram = undefined;
+    this.updatePrograms.destroy();
+    this.trailPrograms.destroy();
     this.releaseRenderStates();
     this.forgetTextures();
   }

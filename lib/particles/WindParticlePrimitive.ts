@@ -210,7 +210,6 @@ export class WindParticlePrimitive {
     const draws = this.frameCommand.draws;
     draws.length = 0;
     draws.push(this.passes.queueStep(textures));
-    textures.swap();
     this.trailElapsedS += step.dtS;
     const interval = this.opts.trailIntervalS;
     if (this.needsReset || this.trailElapsedS >= interval) {

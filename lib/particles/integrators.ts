@@ -4,12 +4,12 @@
  */
 import type { ParticleIntegrator } from "./particleOptions";
 
-/** Sphere radius of the metric conversion, metres (the GLSL uses the same constant). */
+/** Sphere radius of the metric conversion, metres (injected into the GLSL as the `EARTH_RADIUS_M` define). */
 export const EARTH_RADIUS_M = 6371000;
 
 /**
  * cos φ is clamped to at least this (cos 89°) in dλ = u·dt/(R cos φ): poleward of ±89° a particle turns in
- * longitude no faster than at 89°, instead of without bound.
+ * longitude no faster than at 89°, instead of without bound. Injected into the GLSL as a define of that name.
  */
 export const MINIMUM_COS_LATITUDE = Math.cos((89 * Math.PI) / 180);
 

@@ -25,9 +25,9 @@ import {
   RenderState,
   Texture,
 } from "../cesium/renderer";
-import type { Context, FrameState, RenderState as RenderStateType, ShaderProgram } from "../cesium/types";
+import type { Context, FrameState, RenderState as RenderStateType } from "../cesium/types";
 import { TRANSFER_FUNCTION_SIZE } from "./volumeDefaults";
-import { createEdgesProgram, createRaymarchProgram, sameKey, type RaymarchShaderKey } from "./volumeShaders";
+import { edgesPrograms, raymarchPrograms, type EdgesShaderKey, type RaymarchShaderKey } from "./volumeShaders";
 import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import type { VolumeUniforms } from "./volumeUniforms";
 
@@ -55,17 +55,9 @@ const OVERWRITE_STATE = Object.freeze({ depthTest: { enabled: false }, depthMask
 /** The volume's GPU resources and commands (see the file comment for the pass order). */
 export class VolumeRenderer {
   private table: ReturnType<typeof createTableTexture> | undefined;
-  private raymarchProgram: ShaderProgram | undefined;
-  /** The key the current ray-march program was built for. */
-  private readonly raymarchKey: RaymarchShaderKey = {
-    interpolation: "hybrid",
-    silhouette: false,
-    logDepth: false,
-    fusion: "off",
-  };
-  private edgesProgram: ShaderProgram | undefined;
-  private edgesLogDepth = false;
-  private edgesFused = false;
+  private readonly raymarchPrograms = raymarchPrograms();
+  private readonly edgesPrograms = edgesPrograms();
+  private readonly edgesKey: EdgesShaderKey = { logDepth: false, fused: false };
   /** This volume's part in a fused frame: its commands in order, and whether it composites the particles. */
   private readonly fused: FusedVolume & { commands: ReturnType<typeof createCommand>[] };
   private target: ReturnType<typeof createTarget> | undefined;
@@ -107,12 +99,7 @@ export class VolumeRenderer {
     const context = frameState.context;
     this.blendState ??= RenderState.fromCache(BLEND_STATE);
     this.overwriteState ??= RenderState.fromCache(OVERWRITE_STATE);
-    if (this.raymarchProgram === undefined || !sameKey(key, this.raymarchKey)) {
-      this.raymarchProgram?.destroy();
-      this.raymarchProgram = createRaymarchProgram(context, key);
-      Object.assign(this.raymarchKey, key);
-    }
-    this.raymarchCommand.shaderProgram = this.raymarchProgram;
+    this.raymarchCommand.shaderProgram = this.raymarchPrograms.get(context, key);
     this.raymarchCommand.vertexArray = context.getViewportQuadVertexArray();
     const commands = this.fused.commands;
     commands.length = 0;
@@ -136,17 +123,13 @@ export class VolumeRenderer {
 
   private prepareEdges(context: Context, logDepth: boolean, fused: boolean): void {
     const target = this.ensureTarget(context, fused ? 2 : 1);
-    if (this.edgesProgram === undefined || this.edgesLogDepth !== logDepth || this.edgesFused !== fused) {
-      this.edgesProgram?.destroy();
-      this.edgesProgram = createEdgesProgram(context, logDepth, fused);
-      this.edgesLogDepth = logDepth;
-      this.edgesFused = fused;
-    }
+    this.edgesKey.logDepth = logDepth;
+    this.edgesKey.fused = fused;
     this.raymarchCommand.framebuffer = target;
     this.raymarchCommand.renderState = this.overwriteState;
     this.uniforms.image = target.getColorTexture(0);
     this.uniforms.volumeOpacity = fused ? target.getColorTexture(1) : undefined;
-    this.edgesCommand.shaderProgram = this.edgesProgram;
+    this.edgesCommand.shaderProgram = this.edgesPrograms.get(context, this.edgesKey);
     this.edgesCommand.vertexArray = this.raymarchCommand.vertexArray;
     this.edgesCommand.renderState = this.blendState;
   }
@@ -156,7 +139,7 @@ export class VolumeRenderer {
     return {
       textures: (this.table ? 1 : 0) + (this.target?.numberOfColorAttachments ?? 0),
       framebuffers: this.target ? 1 : 0,
-      programs: (this.raymarchProgram ? 1 : 0) + (this.edgesProgram ? 1 : 0),
+      programs: (this.raymarchPrograms.built ? 1 : 0) + (this.edgesPrograms.built ? 1 : 0),
       renderStates: (this.blendState ? 1 : 0) + (this.overwriteState ? 1 : 0),
     };
   }
@@ -164,7 +147,7 @@ export class VolumeRenderer {
   /** Frees every GPU resource and drops its references in Cesium's render-state cache. */
   destroy(): void {
     this.freeEdges();
-    this.raymarchProgram = this.raymarchProgram?.destroy();
+    this.raymarchPrograms.destroy();
     this.table = this.table?.destroy();
     this.uniforms.table = undefined;
     if (this.blendState !== undefined) releaseRenderState(BLEND_STATE);
@@ -197,7 +180,7 @@ export class VolumeRenderer {
 
   private freeEdges(): void {
     this.target = this.target?.destroy();
-    this.edgesProgram = this.edgesProgram?.destroy();
+    this.edgesPrograms.destroy();
     this.uniforms.image = undefined;
     this.uniforms.volumeOpacity = undefined;
   }

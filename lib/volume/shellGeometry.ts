@@ -1,16 +1,14 @@
 /**
  * The geometry of a lat/lon/height box on the ellipsoid (a shell segment), in
  * float64: where a ray enters and leaves it, and how a point converts to
- * geodetic coordinates. glsl/common/shell.glsl is the same algorithm in float32;
+ * geodetic coordinates. glsl/common/shell.chunk.glsl is the same algorithm in float32;
  * the CPU reference ray caster and pick() use this file.
  *
  * Heights here are drawn heights (after exaggeration), metres above the ellipsoid.
  * The box's height surfaces are the ellipsoids with radii (a + h, a + h, b + h);
  * its sides are meridian half-planes and cones of constant geodetic latitude.
  */
-
-/** WGS84 semi-axes, metres (Cesium's default ellipsoid). */
-export const WGS84_RADII_M = { a: 6378137.0, b: 6356752.314245179 } as const;
+import { WGS84_RADII_M } from "../shaders/ellipsoid";
 
 /** A box in radians and drawn metres. `east` may exceed π (across the antimeridian); east − west ≤ 2π. */
 export interface ShellBox {

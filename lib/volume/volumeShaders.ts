@@ -1,18 +1,19 @@
 /**
- * The volume's shader programs: which `#define`s a frame needs (the shader key)
- * and building the programs from glsl/. Constants that mirror TypeScript
- * (interpolation codes, table sizes, the ellipsoid) are injected here so that
- * none is typed twice.
+ * The volume's shader programs: which `#define`s a frame needs (the shader keys) and building the programs from
+ * glsl/. Constants that mirror TypeScript (interpolation codes, table sizes, the ellipsoid) are injected here so
+ * that none is typed twice; chunks are joined by Cesium's ShaderSource `sources` list, in dependency order.
  */
-import shellSource from "../../glsl/common/shell.glsl";
+import depthPackingChunk from "../../glsl/common/depthPacking.chunk.glsl";
+import shellChunk from "../../glsl/common/shell.chunk.glsl";
+import fusionChunk from "../../glsl/fusion/fusion.chunk.glsl";
 import edgesFragment from "../../glsl/volume/edges.frag.glsl";
 import raymarchFragment from "../../glsl/volume/raymarch.frag.glsl";
-import fullscreenVertex from "../../glsl/common/fullscreen.vert.glsl";
-import fusionSource from "../../glsl/fusion/fusion.glsl";
-import samplingSource from "../../glsl/volume/sampling.glsl";
+import samplingChunk from "../../glsl/volume/sampling.chunk.glsl";
 import { ShaderProgram, ShaderSource } from "../cesium/renderer";
 import type { Context } from "../cesium/types";
-import { WGS84_RADII_M } from "./shellGeometry";
+import { ellipsoidDefines } from "../shaders/ellipsoid";
+import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
+import { ProgramCache, sameShaderKey } from "../shaders/shaderKey";
 import {
   HEIGHT_TABLE_SIZE,
   INTERPOLATION_CODES,
@@ -34,13 +35,13 @@ export interface RaymarchShaderKey {
 }
 
 /** True when two keys ask for the same shader text (compared field by field: no string per frame). */
-export function sameKey(a: RaymarchShaderKey, b: RaymarchShaderKey): boolean {
-  return (
-    a.interpolation === b.interpolation &&
-    a.silhouette === b.silhouette &&
-    a.logDepth === b.logDepth &&
-    a.fusion === b.fusion
-  );
+export const sameKey: (a: RaymarchShaderKey, b: RaymarchShaderKey) => boolean = sameShaderKey;
+
+/** What changes the edge pass's shader text. */
+export interface EdgesShaderKey {
+  logDepth: boolean;
+  /** The image holds particles too: find edges on the volume's own opacity (the ray march's attachment 1). */
+  fused: boolean;
 }
 
 /** The upper-case define name of a mode: "trilinear-manual" → "TRILINEAR_MANUAL". */
@@ -50,7 +51,6 @@ function defineName(mode: InterpolationMode): string {
 
 /** Every define of the ray-march fragment shader for `key`. */
 export function raymarchDefines(key: RaymarchShaderKey): string[] {
-  const { a, b } = WGS84_RADII_M;
   const defines = (Object.keys(INTERPOLATION_CODES) as InterpolationMode[]).map(
     (mode) => `${defineName(mode)} ${INTERPOLATION_CODES[mode]}`,
   );
@@ -58,10 +58,7 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
     `INTERPOLATION ${defineName(key.interpolation)}`,
     `HEIGHT_TABLE_SIZE ${HEIGHT_TABLE_SIZE}`,
     `TRANSFER_FUNCTION_SIZE ${TRANSFER_FUNCTION_SIZE}`,
-    `ELLIPSOID_A ${a.toFixed(6)}`,
-    `ELLIPSOID_B ${b.toFixed(6)}`,
-    `ELLIPSOID_E2 ${(1 - (b * b) / (a * a)).toPrecision(17)}`,
-    `ELLIPSOID_EP2 ${((a * a) / (b * b) - 1).toPrecision(17)}`,
+    ...ellipsoidDefines(),
   );
   if (key.silhouette) defines.push("SILHOUETTE");
   if (key.fusion !== "off") defines.push("FUSION");
@@ -71,40 +68,43 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
   return defines;
 }
 
-/** The ray-march fragment shader's text with its chunks in place. */
-export function raymarchFragmentText(): string {
-  return raymarchFragment
-    .replace("#include_shell", shellSource)
-    .replace("#include_sampling", samplingSource)
-    .replace("#include_fusion", fusionSource);
+/** The ray-march fragment shader's sources for `key`: each chunk after what it needs, the pass last. */
+export function raymarchSources(key: RaymarchShaderKey): string[] {
+  const fusion = key.fusion === "off" ? [] : [depthPackingChunk, fusionChunk];
+  return [shellChunk, samplingChunk, ...fusion, raymarchFragment];
 }
-
-const ATTRIBUTE_LOCATIONS = { position: 0 };
 
 /**
  * The ray-march program for `key`, from Cesium's shader cache (destroy() releases the cache's reference).
  * Performance: compiles and links on a new key (tens of ms); a cache hit costs nothing.
  */
-export function createRaymarchProgram(context: Context, key: RaymarchShaderKey) {
+function createRaymarchProgram(context: Context, key: RaymarchShaderKey) {
   return ShaderProgram.fromCache({
     context,
-    vertexShaderSource: new ShaderSource({ sources: [fullscreenVertex] }),
-    fragmentShaderSource: new ShaderSource({ sources: [raymarchFragmentText()], defines: raymarchDefines(key) }),
-    attributeLocations: ATTRIBUTE_LOCATIONS,
+    vertexShaderSource: new ShaderSource({ sources: [FULLSCREEN_VERTEX_SHADER] }),
+    fragmentShaderSource: new ShaderSource({ sources: raymarchSources(key), defines: raymarchDefines(key) }),
+    attributeLocations: FULLSCREEN_ATTRIBUTES,
   });
 }
 
-/** The edge-enhancement program; `fused`: it finds edges on the volume's own opacity (the image holds particles). */
-export function createEdgesProgram(context: Context, logDepth: boolean, fused: boolean) {
-  const defines = logDepth ? ["LOG_DEPTH_READ_ONLY"] : [];
-  if (fused) defines.push("FUSION");
+/** The edge-enhancement program for `key`. */
+function createEdgesProgram(context: Context, key: EdgesShaderKey) {
+  const defines = key.logDepth ? ["LOG_DEPTH_READ_ONLY"] : [];
+  if (key.fused) defines.push("FUSION");
   return ShaderProgram.fromCache({
     context,
-    vertexShaderSource: new ShaderSource({ sources: [fullscreenVertex] }),
-    fragmentShaderSource: new ShaderSource({
-      sources: [edgesFragment],
-      defines,
-    }),
-    attributeLocations: ATTRIBUTE_LOCATIONS,
+    vertexShaderSource: new ShaderSource({ sources: [FULLSCREEN_VERTEX_SHADER] }),
+    fragmentShaderSource: new ShaderSource({ sources: [edgesFragment], defines }),
+    attributeLocations: FULLSCREEN_ATTRIBUTES,
   });
+}
+
+/** The ray-march program, rebuilt only when its {@link RaymarchShaderKey} changes. */
+export function raymarchPrograms(): ProgramCache<RaymarchShaderKey> {
+  return new ProgramCache(createRaymarchProgram);
+}
+
+/** The edge pass's program, rebuilt only when its {@link EdgesShaderKey} changes. */
+export function edgesPrograms(): ProgramCache<EdgesShaderKey> {
+  return new ProgramCache(createEdgesProgram);
 }

@@ -1,10 +1,11 @@
 // Fusion chunk of the volume's ray-march pass (paper section 3.3, Eq. 12): where the scene and the nearest
 // particle are along each ray, which part of the ray the frustum being drawn owns, and how the particle is
 // composited in where the ray reaches it.
-// Expects, before it: LOG_DEPTH_READ_ONLY with log depth (czm_windowToEyeCoordinates then undoes it).
+// Expects, before it: LOG_DEPTH_READ_ONLY with log depth (czm_windowToEyeCoordinates then undoes it), and the
+// chunk glsl/common/depthPacking.chunk.glsl.
 
-// The particles' premultiplied colour, the nearest particle's depth (24 bits in rgb, alpha 1 where one was
-// drawn, packed by glsl/particles/draw.frag.glsl) and the scene's depth, all in this frustum's encoding.
+// The particles' premultiplied colour, the nearest particle's depth (packDepth24 in rgb, alpha 1 where one was
+// drawn, by glsl/particles/draw.frag.glsl) and the scene's depth, all in this frustum's encoding.
 uniform sampler2D u_particleColor;
 uniform sampler2D u_particleDepth;
 uniform highp sampler2D u_sceneDepth;
@@ -27,11 +28,9 @@ float sceneDistance(vec3 originEC, vec3 directionEC) {
 
 // Distance along the ray to the nearest particle; NO_DISTANCE where none was drawn.
 float particleDistance(vec3 originEC, vec3 directionEC) {
-    vec4 packed = texelFetch(u_particleDepth, ivec2(gl_FragCoord.xy), 0);
-    if (packed.a < 0.5) return NO_DISTANCE;
-    vec3 bytes = floor(packed.rgb * 255.0 + 0.5);
-    float depth = (bytes.r * 65536.0 + bytes.g * 256.0 + bytes.b) / 16777215.0;
-    return distanceAtDepth(depth, originEC, directionEC);
+    vec4 texel = texelFetch(u_particleDepth, ivec2(gl_FragCoord.xy), 0);
+    if (texel.a < 0.5) return NO_DISTANCE;
+    return distanceAtDepth(unpackDepth24(texel), originEC, directionEC);
 }
 
 // The part of the ray between this frustum's near and far planes: Cesium draws the frusta back to front, so

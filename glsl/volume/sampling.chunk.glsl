@@ -1,8 +1,14 @@
 // Value lookups in the two time steps' level textures, blended in time (Eq. 13),
 // in each interpolation mode. Missing data is NaN and stays NaN.
+// Texture coordinates uvw are the level texture's: x west -> east, y south -> north, z over the height levels.
 //
-// Expects, defined before it: uniforms u_volume0, u_volume1 (sampler3D),
-// u_timeWeight (float), u_volumeSize (vec3, texels).
+// Expects nothing defined before it.
+
+// The earlier and the later time step's level texture, the weight of the later one, and their size in texels.
+uniform sampler3D u_volume0;
+uniform sampler3D u_volume1;
+uniform float u_timeWeight;
+uniform vec3 u_volumeSize;
 
 float volumeBlend(float v0, float v1) {
     return v0 + (v1 - v0) * u_timeWeight;
