@@ -69,7 +69,7 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
 }
 
 /** The ray-march fragment shader's sources for `key`: each chunk after what it needs, the pass last. */
-export function raymarchSources(key: RaymarchShaderKey): string[] {
+function raymarchSources(key: RaymarchShaderKey): string[] {
   const fusion = key.fusion === "off" ? [] : [depthPackingChunk, fusionChunk];
   return [shellChunk, samplingChunk, ...fusion, raymarchFragment];
 }
