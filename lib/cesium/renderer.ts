@@ -178,9 +178,30 @@ export function createVertexArray(context: T.Context, attributes: readonly T.Ver
   return new VertexArrayClass({ context, attributes });
 }
 
-/** Drops one reference to a render state made by `RenderState.fromCache`, freeing it with the last. */
+/**
+ * The description each cached render state was made from. Cesium's cache counts references per description (its
+ * JSON), not per RenderState instance, so a release must hand the description back; keeping it here lets owners
+ * hold only the state. Equal descriptions share one cache entry, so whichever of them is kept releases it.
+ */
+const renderStateDescriptions = new WeakMap<T.RenderState, object>();
+
+/**
+ * `RenderState.fromCache(description)`: a render state shared through Cesium's cache. Every state taken here is
+ * given back with {@link releaseRenderState} when its owner replaces it or is destroyed.
+ */
+export function renderStateFromCache(description: object): T.RenderState {
+  const state = privateCesium.RenderState.fromCache(description);
+  renderStateDescriptions.set(state, description);
+  return state;
+}
+
+/** Drops one reference to a render state made by {@link renderStateFromCache}, freeing it with the last. */
 export function releaseRenderState(renderState: T.RenderState): void {
-  (Cesium as unknown as { RenderState: { removeFromCache(state: T.RenderState): void } }).RenderState.removeFromCache(
-    renderState,
+  const description = renderStateDescriptions.get(renderState);
+  if (description === undefined) {
+    throw new Cesium.DeveloperError("releaseRenderState: the state was not made by renderStateFromCache.");
+  }
+  (Cesium as unknown as { RenderState: { removeFromCache(state: object): void } }).RenderState.removeFromCache(
+    description,
   );
 }

@@ -24,7 +24,7 @@ import {
   DrawCommand,
   Pass,
   releaseRenderState,
-  RenderState,
+  renderStateFromCache,
   ShaderProgram,
   ShaderSource,
 } from "../cesium/renderer";
@@ -176,7 +176,7 @@ export class ParticleVolumeFusion {
   }
 
   private preparePresent(context: Context): DrawCommandType {
-    this.presentState ??= RenderState.fromCache({
+    this.presentState ??= renderStateFromCache({
       depthTest: { enabled: false },
       depthMask: false,
       blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,

@@ -17,7 +17,7 @@ import {
   DrawCommand,
   Pass,
   releaseRenderState,
-  RenderState,
+  renderStateFromCache,
   ShaderProgram,
   ShaderSource,
   Texture,
@@ -193,7 +193,7 @@ export class ParticleDraw {
       ]);
       this.builtQuads = quads;
     }
-    this.renderState ??= RenderState.fromCache({
+    this.renderState ??= renderStateFromCache({
       depthTest: { enabled: true, func: DepthFunction.LESS },
       depthMask: true,
       blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,

@@ -1,5 +1,5 @@
 import { BoundingRectangle, Cartesian2, Cartesian4 } from "cesium";
-import { DrawCommand, releaseRenderState, RenderState, ShaderProgram, ShaderSource } from "../cesium/renderer";
+import { DrawCommand, releaseRenderState, renderStateFromCache, ShaderProgram, ShaderSource } from "../cesium/renderer";
 import type {
   Context,
   DrawCommand as DrawCommandType,
@@ -177,10 +177,10 @@ export class SimulationPasses {
     built.height = height;
     built.trailLength = trailLength;
     this.textureWidth = width;
-    this.updateRenderState = RenderState.fromCache({ viewport: new BoundingRectangle(0, 0, width, height) });
+    this.updateRenderState = renderStateFromCache({ viewport: new BoundingRectangle(0, 0, width, height) });
     for (let slot = 0; slot < trailLength; slot++) {
       this.trailRenderStates.push(
-        RenderState.fromCache({ viewport: new BoundingRectangle(0, slot * height, width, height) }),
+        renderStateFromCache({ viewport: new BoundingRectangle(0, slot * height, width, height) }),
       );
     }
     this.updateCommand.renderState = this.updateRenderState;

@@ -22,7 +22,7 @@ import {
   PixelDatatype,
   PixelFormat,
   releaseRenderState,
-  RenderState,
+  renderStateFromCache,
   Texture,
 } from "../cesium/renderer";
 import type { Context, FrameState, RenderState as RenderStateType } from "../cesium/types";
@@ -40,10 +40,7 @@ export interface VolumeResourceCounts {
   renderStates: number;
 }
 
-/**
- * The descriptions the two render states are made from. Cesium's cache counts references per description, so the
- * same objects are handed back to release them (a RenderState instance is not a key the cache knows).
- */
+/** The two render states' descriptions: the ray march and edges blend over the scene, or overwrite the target. */
 const BLEND_STATE = Object.freeze({
   depthTest: { enabled: false },
   depthMask: false,
@@ -97,8 +94,8 @@ export class VolumeRenderer {
     bounds: BoundingSphere,
   ): void {
     const context = frameState.context;
-    this.blendState ??= RenderState.fromCache(BLEND_STATE);
-    this.overwriteState ??= RenderState.fromCache(OVERWRITE_STATE);
+    this.blendState ??= renderStateFromCache(BLEND_STATE);
+    this.overwriteState ??= renderStateFromCache(OVERWRITE_STATE);
     this.raymarchCommand.shaderProgram = this.raymarchPrograms.get(context, key);
     this.raymarchCommand.vertexArray = context.getViewportQuadVertexArray();
     const commands = this.fused.commands;
@@ -150,8 +147,8 @@ export class VolumeRenderer {
     this.raymarchPrograms.destroy();
     this.table = this.table?.destroy();
     this.uniforms.table = undefined;
-    if (this.blendState !== undefined) releaseRenderState(BLEND_STATE);
-    if (this.overwriteState !== undefined) releaseRenderState(OVERWRITE_STATE);
+    if (this.blendState !== undefined) releaseRenderState(this.blendState);
+    if (this.overwriteState !== undefined) releaseRenderState(this.overwriteState);
     this.blendState = undefined;
     this.overwriteState = undefined;
     this.raymarchCommand.renderState = undefined;
