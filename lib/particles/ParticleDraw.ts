@@ -122,9 +122,9 @@ export class ParticleDraw {
       boundingVolume: this.boundingSphere,
       cull: true,
       uniformMap: {
-        u_position: () => t()?.read.position,
-        u_velocity: () => t()?.read.velocity,
-        u_state: () => t()?.read.state,
+        u_position: () => t()?.stateRead.position,
+        u_velocity: () => t()?.stateRead.velocity,
+        u_state: () => t()?.stateRead.state,
         u_trail: () => t()?.trail,
         u_colorRamp: () => this.rampTexture,
         u_speedRangeMps: () => p.speedRangeMps,

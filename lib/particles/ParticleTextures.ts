@@ -95,12 +95,12 @@ export class ParticleTextures {
   }
 
   /** The set holding the current state. */
-  get read(): StateSet {
+  get stateRead(): StateSet {
     return this.sets[this.readIndex];
   }
 
   /** The set the next update pass writes. */
-  get write(): StateSet {
+  get stateWrite(): StateSet {
     return this.sets[1 - this.readIndex];
   }
 
@@ -111,10 +111,10 @@ export class ParticleTextures {
 
   /** Overwrites the current state (one texel per particle, width × height × 4 floats each). */
   upload(position: Float32Array, velocity: Float32Array, state: Float32Array): void {
-    const { read, width, height } = this;
-    read.position.copyFrom({ source: { width, height, arrayBufferView: position } });
-    read.velocity.copyFrom({ source: { width, height, arrayBufferView: velocity } });
-    read.state.copyFrom({ source: { width, height, arrayBufferView: state } });
+    const { stateRead, width, height } = this;
+    stateRead.position.copyFrom({ source: { width, height, arrayBufferView: position } });
+    stateRead.velocity.copyFrom({ source: { width, height, arrayBufferView: velocity } });
+    stateRead.state.copyFrom({ source: { width, height, arrayBufferView: state } });
   }
 
   /** GPU bytes held. */

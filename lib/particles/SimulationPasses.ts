@@ -187,13 +187,13 @@ export class SimulationPasses {
   }
 
   /**
-   * Points the update pass from the current state (`textures.read`) to the other set, and swaps the pair: the one
-   * place it is swapped. From this call on `textures.read` is the set this step writes, which the trail pass, the
+   * Points the update pass from the current state (`textures.stateRead`) to the other set, and swaps the pair: the one
+   * place it is swapped. From this call on `textures.stateRead` is the set this step writes, which the trail pass, the
    * draw and read-back see (the commands run later in the frame, in the order they are queued).
    */
   queueStep(textures: ParticleTextures): DrawCommandType {
-    this.stateRead = textures.read;
-    this.stateWrite = textures.write;
+    this.stateRead = textures.stateRead;
+    this.stateWrite = textures.stateWrite;
     this.updateCommand.framebuffer = this.stateWrite.framebuffer;
     textures.swap();
     return this.updateCommand;

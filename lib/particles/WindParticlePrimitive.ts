@@ -311,13 +311,13 @@ export class WindParticlePrimitive {
     const textures = this.textures;
     if (textures === undefined || this.context === undefined || this.stepCounter === 0) return undefined;
     const texels = textures.width * textures.height * 4;
-    const read = (texture: typeof textures.read.position) =>
+    const read = (texture: typeof textures.stateRead.position) =>
       readFloatTexture(this.context!, texture, new Float32Array(texels)).subarray(0, this.opts.particleCount * 4);
     return {
       count: this.opts.particleCount,
-      position: read(textures.read.position),
-      velocity: read(textures.read.velocity),
-      state: read(textures.read.state),
+      position: read(textures.stateRead.position),
+      velocity: read(textures.stateRead.velocity),
+      state: read(textures.stateRead.state),
       step: this.stepCounter,
     };
   }
