@@ -16,7 +16,7 @@ export default tseslint.config(
     },
   },
   {
-    files: ["lib/**/*.ts", "examples/**/*.js", "test/render/**/*.js"],
+    files: ["lib/**/*.ts", "examples/**/*.js", "test/**/*.js"],
     languageOptions: { globals: { ...globals.browser } },
   },
   {

@@ -1,6 +1,6 @@
 // @ts-check
-// A small static file server for the examples and the render tests.
-// It serves the repository root read-only on localhost, with real MIME types:
+// A small static file server for the examples (`npm start`), which the tests serve through too
+// (test/support/server.js). It serves the repository root read-only on localhost, with real MIME types:
 // Cesium's widgets.css is ignored by the browser when served as text/plain,
 // and the canvas then stays 300×150.
 import { createReadStream, promises as fs } from "node:fs";
@@ -34,12 +34,15 @@ const MIME_TYPES = {
 
 /**
  * Starts a server on 127.0.0.1. Port 0 picks a free port.
- * @param {{ root?: string, port?: number, quiet?: boolean }} [options]
+ * `onRequest` sees each request first and returns true for one it takes over (answers or holds open) itself.
+ * @param {{ root?: string, port?: number, quiet?: boolean,
+ *   onRequest?: (request: http.IncomingMessage, response: http.ServerResponse) => boolean }} [options]
  * @returns {Promise<{ url: string, port: number, close: () => Promise<void> }>}
  */
-export async function startServer({ root = REPO_ROOT, port = 0, quiet = true } = {}) {
+export async function startServer({ root = REPO_ROOT, port = 0, quiet = true, onRequest } = {}) {
   const rootResolved = path.resolve(root);
   const server = http.createServer(async (request, response) => {
+    if (onRequest?.(request, response)) return;
     try {
       const url = new URL(request.url ?? "/", "http://localhost");
       let filePath = path.normalize(path.join(rootResolved, decodeURIComponent(url.pathname)));

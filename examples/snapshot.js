@@ -5,7 +5,7 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import { launchBrowser, openPage } from "../test/render/harness/browser.js";
+import { launchBrowser, openPage } from "../test/support/browser.js";
 import { ensureSample } from "./sample.js";
 import { startServer } from "./server.js";
 
@@ -102,10 +102,14 @@ export async function snapshot(options) {
       width: options.width,
       height: options.height,
     });
-    await page.waitForFunction(() => /** @type {any} */ (window).volume && /** @type {any} */ (window).particles, {
-      timeout: 120_000,
-      polling: 200,
-    });
+    // The demo's layers, or its message saying why there are none: however long this machine takes to get there.
+    await page.waitForFunction(
+      () => {
+        const demo = /** @type {any} */ (window);
+        return (demo.volume && demo.particles) || !document.getElementById("message")?.hidden;
+      },
+      { polling: 200 },
+    );
     const dataUrl = await page.evaluate(renderSettled, {
       time: options.time,
       camera: options.camera,

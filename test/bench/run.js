@@ -1,7 +1,8 @@
 // @ts-check
-// npm run bench [-- --quick]: the rendering benchmarks in turn, each in its own process, each writing its JSON,
-// charts and page into docs/bench/. The tile builder's benchmark writes files of several GB and has its own
-// command (`npm run bench:tiles`).
+// npm run bench [-- --quick]: the rendering benchmarks in turn (test/bench/<name>/run.js), each in its own
+// process, each writing its JSON, charts and page into docs/bench/. The tile builder's benchmark writes files of
+// several GB and has its own command (`npm run bench:tiles`), as have the other long runs in this folder (fuzz,
+// soak, docs-pictures).
 import { spawnSync } from "node:child_process";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -9,14 +10,14 @@ import { fileURLToPath } from "node:url";
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const quick = process.argv.includes("--quick") ? ["--quick"] : [];
 const BENCHES = [
-  ["volume.js", ...quick],
-  ["particles.js", ...quick],
-  ["precision.js"],
-  ["temporal.js"],
-  ["scale.js"],
-  ["baseline-volume.js", ...quick],
-  ["baseline-particles.js", ...quick],
-  ["stability-pictures.js"],
+  ["volume/run.js", ...quick],
+  ["particles/run.js", ...quick],
+  ["precision/run.js"],
+  ["temporal/run.js"],
+  ["scale/run.js"],
+  ["baseline-volume/run.js", ...quick],
+  ["baseline-particles/run.js", ...quick],
+  ["stability-pictures/run.js"],
 ];
 const started = performance.now();
 for (const [script, ...args] of BENCHES) {

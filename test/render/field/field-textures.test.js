@@ -5,28 +5,24 @@
 /* global Cesium, CesiumTyphoon */
 import { mkdirSync, rmSync } from "node:fs";
 import path from "node:path";
-import { main } from "../../../data-tools/cli/main.js";
 import { readManifest, readTile } from "../../../data-tools/index.js";
-import { REPO_ROOT, startServer } from "../../../examples/server.js";
-import { launchBrowser, openPage } from "../harness/browser.js";
+import { openHarnessPage } from "../../support/harness.js";
+import { launchBrowser } from "../../support/browser.js";
+import { REPO_ROOT, startTestServer } from "../../support/server.js";
+import { synthSampleTiles } from "../../support/tiles.js";
 
 const WORK = path.join(REPO_ROOT, ".tmp/render-field");
 const TILES = path.join(WORK, "tiles");
 
-/** @type {Awaited<ReturnType<typeof startServer>>} */
+/** @type {Awaited<ReturnType<typeof startTestServer>>} */
 let server;
 /** @type {Awaited<ReturnType<typeof launchBrowser>>} */
 let chromium;
 beforeAll(async () => {
   rmSync(WORK, { recursive: true, force: true });
   mkdirSync(WORK, { recursive: true });
-  const nc = path.join(WORK, "hato-small.nc");
-  const synth = ["synth", "--out", nc, "--levels", "1000,925,850,700,500,200"];
-  expect(
-    await main([...synth, "--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"]),
-  ).toBe(0);
-  expect(await main(["build", nc, "--out", TILES])).toBe(0);
-  server = await startServer();
+  await synthSampleTiles({ nc: path.join(WORK, "hato-small.nc"), tiles: TILES, levels: "1000,925,850,700,500,200" });
+  server = await startTestServer();
   chromium = await launchBrowser();
 });
 afterAll(async () => {
@@ -39,18 +35,12 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
   const manifest = await readManifest(TILES);
   const finest = manifest.tiles.levels.length - 1;
   const { values, width, height, depth } = await readTile(TILES, "speed", 2, { level: finest, x: 0, y: 0 });
-  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
-    width: 320,
-    height: 240,
-  });
-  await page.waitForFunction("window.sceneRunnerReady === true");
+  const { page, problems } = await openHarnessPage(chromium.browser, server.url, { width: 320, height: 240 });
   const result = await page.evaluate(
     async (manifestUrl, size) => {
-      const { createOfflineViewer, setView } = await import("/examples/shared/offline-viewer.js");
-      const container = document.getElementById("viewer");
-      container.style.width = "320px";
-      container.style.height = "240px";
-      const viewer = createOfflineViewer(container, { useDefaultRenderLoop: false, animation: false, timeline: false });
+      const { setView } = await import("/examples/shared/offline-viewer.js");
+      const { testViewer, wait } = await import("/test/support/page/viewer.js");
+      const viewer = testViewer(320, 240);
       viewer.clock.currentTime = Cesium.JulianDate.fromIso8601("2017-08-23T04:00:00Z");
       setView(viewer, { longitude: 117, latitude: 20, height: 6e6 });
       // Every tile goes to the Web Workers here (decodeWorkerMinimumBytes: 0), to test that path.
@@ -68,7 +58,7 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
       });
       for (let frame = 0; frame < 200 && !textures; frame++) {
         viewer.render();
-        await new Promise((resolve) => setTimeout(resolve, 20));
+        await wait(20);
       }
       if (!textures) return { error: `no textures after 200 frames; field errors: ${fieldErrors.join("; ")}` };
       const gl = viewer.scene.context._gl;

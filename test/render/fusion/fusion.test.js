@@ -1,10 +1,10 @@
 // Golden images of the fused sample typhoon (paper Supplementary Fig. 7A–C and 8A–B): fused from the south, the
 // same view unfused, and the combined top and side views. Also checks that fusion and λ change the oblique view;
 // the probes (probes.test.js) measure what they change it to.
-import { DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
-import { describeGoldenCases } from "../harness/golden-suite.js";
-import { openSession } from "../harness/session.js";
-import { makeSampleTiles } from "../volume/tiles.js";
+import { DEFAULT_TOLERANCE, diffImages } from "../../support/compare.js";
+import { describeGoldenCases } from "../../support/golden-suite.js";
+import { openSession } from "../../support/render-session.js";
+import { makeSampleTiles } from "../../support/tiles.js";
 
 /** @type {Awaited<ReturnType<typeof openSession>>} */
 let session;

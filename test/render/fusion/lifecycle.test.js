@@ -2,39 +2,26 @@
 // frees its framebuffers and program with the last primitive that uses it, its framebuffer follows the drawing
 // buffer (resolutionScale), and create / destroy cycles of both primitives leave the live WebGL objects level.
 // Also logs the frame time fused and unfused (a figure for docs/fusion.md, not an assertion).
-import { startServer } from "../../../examples/server.js";
-import { launchBrowser, openPage } from "../harness/browser.js";
-import { SLAB_MANIFEST_URL, writeSlabTiles } from "./fusion-tiles.js";
+import { openHarness } from "../../support/harness.js";
+import { SLAB_MANIFEST_URL, writeSlabTiles } from "../../support/tiles.js";
 
-let server;
-let chromium;
+let harness;
 beforeAll(async () => {
   await writeSlabTiles();
-  server = await startServer();
-  chromium = await launchBrowser();
+  harness = await openHarness();
 });
 afterAll(async () => {
-  await chromium?.close();
-  await server?.close();
+  await harness?.close();
 });
 
 test("order, ownership and leaks of the shared depth framebuffer", async () => {
-  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+  const { result, problems } = await harness.run({
     width: 160,
     height: 120,
+    module: "/test/render/fusion/probe-page.js",
+    exportName: "runLifecycle",
+    spec: { width: 160, height: 120, manifestUrl: SLAB_MANIFEST_URL, cycles: 20 },
   });
-  let result;
-  try {
-    await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
-    result = await page.evaluate(async (s) => (await import("/test/render/fusion/probe-page.js")).runLifecycle(s), {
-      width: 160,
-      height: 120,
-      manifestUrl: SLAB_MANIFEST_URL,
-      cycles: 20,
-    });
-  } finally {
-    await page.close();
-  }
   expect(problems).toEqual([]);
   expect(result.errors).toEqual([]);
   expect(result.glError).toBe(0);

@@ -5,8 +5,9 @@
 // renders of the same page: the slab's opacity in front of a point is read from a render of the volume alone,
 // clipped at that point's height, over the bare globe.
 /* global Cesium, CesiumTyphoon */
-import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
-import { countGlObjects } from "/test/render/particles/lifecycle-page.js";
+import { setView } from "/examples/shared/offline-viewer.js";
+import { countGlObjects } from "/test/support/page/gl-objects.js";
+import { canvasPixels, readableOptions, testViewer, wait } from "/test/support/page/viewer.js";
 
 const EXAGGERATION = 30;
 const CENTER = [125, 20];
@@ -18,10 +19,6 @@ const WHITE_RAMP = [
   { speedMps: 0, color: "#ffffff" },
   { speedMps: 100, color: "#ffffff" },
 ];
-
-function nextFrame() {
-  return new Promise((resolve) => setTimeout(resolve, 10));
-}
 
 /** The point at `drawnHeightM` above the ellipsoid on the camera ray through window pixel (x, y). */
 function pointOnRay(scene, x, y, drawnHeightM) {
@@ -46,16 +43,7 @@ function windowOf(scene, lon, lat, dataHeightM) {
 
 /** A viewer over a plain grey globe (no imagery, atmosphere or fog), so that colours are exact. */
 function makeViewer(spec) {
-  const container = document.getElementById("viewer");
-  container.style.width = `${spec.width}px`;
-  container.style.height = `${spec.height}px`;
-  const viewer = createOfflineViewer(container, {
-    useDefaultRenderLoop: false,
-    animation: false,
-    timeline: false,
-    msaaSamples: spec.msaaSamples ?? 1,
-    contextOptions: { webgl: { preserveDrawingBuffer: true } },
-  });
+  const viewer = testViewer(spec.width, spec.height, readableOptions(spec.msaaSamples ?? 1));
   const scene = viewer.scene;
   const errors = [];
   scene.renderError.addEventListener((_s, error) => errors.push(String(error?.stack ?? error)));
@@ -113,7 +101,7 @@ async function renderUntilStarted(viewer, particles) {
   for (let frame = 0; frame < 300 && (particles.stepCount === 0 || !viewer.scene.globe.tilesLoaded); frame++) {
     viewer.resize();
     viewer.render();
-    await nextFrame();
+    await wait(10);
   }
   if (particles.stepCount === 0) throw new Error("the particles never started");
 }
@@ -184,7 +172,7 @@ export async function runProbes(spec) {
   for (let frame = 0; frame < 300; frame++) {
     viewer.render();
     if (viewer.dataSourceDisplay.update(viewer.clock.currentTime)) break;
-    await nextFrame();
+    await wait(10);
   }
 
   const read = document.createElement("canvas");
@@ -196,7 +184,7 @@ export async function runProbes(spec) {
     for (let i = 0; i < 3; i++) {
       viewer.resize();
       viewer.render();
-      await nextFrame();
+      await wait(10);
     }
     read2d.clearRect(0, 0, read.width, read.height);
     read2d.drawImage(scene.canvas, 0, 0);
@@ -231,16 +219,6 @@ export async function runProbes(spec) {
   field.destroy();
   viewer.destroy();
   return { probes, variants, frustums, glError, errors };
-}
-
-function canvasPixels(viewer) {
-  const canvas = viewer.scene.canvas;
-  const read = document.createElement("canvas");
-  read.width = canvas.width;
-  read.height = canvas.height;
-  const read2d = read.getContext("2d", { willReadFrequently: true });
-  read2d.drawImage(canvas, 0, 0);
-  return read2d.getImageData(0, 0, read.width, read.height).data;
 }
 
 /**

@@ -3,40 +3,27 @@
 // off, and with MSAA. Each expected colour comes from another render of the same scene (see probe-page.js):
 // red has no green, so a pixel's green is 255 · (1 − α) of the volume in front of a white particle, and the
 // globe's green times (1 − α) in a render of the volume alone over the bare globe gives that α.
-import { REPO_ROOT, startServer } from "../../../examples/server.js";
-import { launchBrowser, openPage } from "../harness/browser.js";
-import { SLAB_MANIFEST_URL, writeSlabTiles } from "./fusion-tiles.js";
+import { openHarness } from "../../support/harness.js";
+import { SLAB_MANIFEST_URL, writeSlabTiles } from "../../support/tiles.js";
 
-void REPO_ROOT;
-let server;
-let chromium;
+let harness;
 beforeAll(async () => {
   await writeSlabTiles();
-  server = await startServer();
-  chromium = await launchBrowser();
+  harness = await openHarness();
 });
 afterAll(async () => {
-  await chromium?.close();
-  await server?.close();
+  await harness?.close();
 });
 
 async function probe(spec) {
-  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+  const { result, problems } = await harness.run({
     width: 240,
     height: 180,
+    module: "/test/render/fusion/probe-page.js",
+    exportName: "runProbes",
+    spec: { width: 240, height: 180, manifestUrl: SLAB_MANIFEST_URL, ...spec },
   });
-  try {
-    await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
-    const result = await page.evaluate(async (s) => (await import("/test/render/fusion/probe-page.js")).runProbes(s), {
-      width: 240,
-      height: 180,
-      manifestUrl: SLAB_MANIFEST_URL,
-      ...spec,
-    });
-    return { ...result, problems };
-  } finally {
-    await page.close();
-  }
+  return { ...result, problems };
 }
 
 const green = (rgb) => rgb[1];

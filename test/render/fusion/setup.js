@@ -2,7 +2,7 @@
 // one field, fused through the default group of the scene, with a fixed seed and a fake wall clock that
 // advances 1/30 s per rendered frame only in the case's frames, so every run simulates the same steps.
 // scene.json passes { manifest, volume: { ...options }, particles: { ...options } }.
-import { waitForVolume } from "/test/render/volume/setup.js";
+import { waitForVolume } from "/test/support/page/viewer.js";
 
 /** @param {any} viewer @param {any} CesiumTyphoon @param {Record<string, any>} options */
 export async function setup(viewer, CesiumTyphoon, options) {

@@ -1,5 +1,5 @@
-import { compareWithGolden, DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
-import { listCases, openSession } from "../harness/session.js";
+import { compareWithGolden, DEFAULT_TOLERANCE, diffImages } from "../../support/compare.js";
+import { listCases, openSession } from "../../support/render-session.js";
 
 /** @type {Awaited<ReturnType<typeof openSession>>} */
 let session;

@@ -1,36 +1,12 @@
 // Browser side of the particle life-cycle tests: density over a long run, 100 create/destroy cycles with every
 // WebGL object counted, and run-time option changes with the shader programs and textures they create counted.
 /* global Cesium, CesiumTyphoon */
-import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
-
-/** Wraps the context's create/delete calls to count live WebGL objects by kind. */
-export function countGlObjects(gl) {
-  const live = {};
-  const kinds = ["Texture", "Framebuffer", "Buffer", "Program", "Shader", "VertexArray", "Renderbuffer"];
-  const created = {};
-  for (const kind of kinds) {
-    live[kind] = 0;
-    created[kind] = 0;
-    const create = gl[`create${kind}`].bind(gl);
-    const remove = gl[`delete${kind}`].bind(gl);
-    gl[`create${kind}`] = (...args) => {
-      live[kind]++;
-      created[kind]++;
-      return create(...args);
-    };
-    gl[`delete${kind}`] = (object) => {
-      if (object) live[kind]--;
-      return remove(object);
-    };
-  }
-  return { live: () => ({ ...live }), created: () => ({ ...created }) };
-}
+import { setView } from "/examples/shared/offline-viewer.js";
+import { countGlObjects } from "/test/support/page/gl-objects.js";
+import { testViewer, wait } from "/test/support/page/viewer.js";
 
 async function makeViewer(manifestUrl, camera, time) {
-  const container = document.getElementById("viewer");
-  container.style.width = "160px";
-  container.style.height = "120px";
-  const viewer = createOfflineViewer(container, { useDefaultRenderLoop: false, animation: false, timeline: false });
+  const viewer = testViewer(160, 120);
   viewer.clock.shouldAnimate = false;
   viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(time);
   setView(viewer, camera);
@@ -46,7 +22,7 @@ async function makeViewer(manifestUrl, camera, time) {
 async function start(viewer, particles) {
   for (let frame = 0; frame < 300 && particles.stepCount === 0; frame++) {
     viewer.render();
-    await new Promise((resolve) => setTimeout(resolve, 10));
+    await wait(10);
   }
   if (particles.stepCount === 0) throw new Error("the particles never started");
 }
@@ -222,7 +198,7 @@ export async function runRequestRender({ manifestUrl }) {
   for (let frame = 0; frame < 300 && particles.stepCount === 0; frame++) {
     scene.requestRender();
     viewer.render();
-    await new Promise((resolve) => setTimeout(resolve, 10));
+    await wait(10);
   }
   const started = particles.stepCount > 0;
   const stepsWithoutAsking = [];

@@ -1,51 +1,34 @@
 // The particle life cycle in a real browser over the sample typhoon: density stays even over a long run,
 // destroy() frees every WebGL object over 100 create/destroy cycles, and run-time option changes rebuild only
 // what depends on them.
-import { mkdirSync, rmSync } from "node:fs";
+import { rmSync } from "node:fs";
 import path from "node:path";
-import { main } from "../../../data-tools/cli/main.js";
-import { REPO_ROOT, startServer } from "../../../examples/server.js";
-import { launchBrowser, openPage } from "../harness/browser.js";
+import { openHarness } from "../../support/harness.js";
+import { REPO_ROOT } from "../../support/server.js";
+import { writeParticleSampleTiles } from "../../support/tiles.js";
 
 const WORK = path.join(REPO_ROOT, ".tmp/render-particles-lifecycle");
 
-let server;
-let chromium;
+let harness;
 beforeAll(async () => {
-  rmSync(WORK, { recursive: true, force: true });
-  mkdirSync(WORK, { recursive: true });
-  const nc = path.join(WORK, "hato-small.nc");
-  const synth = ["synth", "--out", nc, "--resolution", "0.5", "--levels", "1000,850,500,200"];
-  expect(
-    await main([...synth, "--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"]),
-  ).toBe(0);
-  expect(await main(["build", nc, "--out", path.join(WORK, "tiles")])).toBe(0);
-  server = await startServer();
-  chromium = await launchBrowser();
+  await writeParticleSampleTiles(WORK);
+  harness = await openHarness();
 });
 afterAll(async () => {
-  await chromium?.close();
-  await server?.close();
+  await harness?.close();
   rmSync(WORK, { recursive: true, force: true });
 });
 
 async function inPage(name, spec) {
-  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+  const manifestUrl = `${harness.server.url}/.tmp/render-particles-lifecycle/tiles/manifest.json`;
+  const { result, problems } = await harness.run({
     width: 160,
     height: 120,
+    module: "/test/render/particles/lifecycle-page.js",
+    exportName: name,
+    spec: { ...spec, manifestUrl },
   });
-  try {
-    await page.waitForFunction("window.sceneRunnerReady === true", { timeout: 60_000 });
-    const manifestUrl = `${server.url}/.tmp/render-particles-lifecycle/tiles/manifest.json`;
-    const result = await page.evaluate(
-      async (n, s) => (await import("/test/render/particles/lifecycle-page.js"))[n](s),
-      name,
-      { ...spec, manifestUrl },
-    );
-    return { ...result, problems };
-  } finally {
-    await page.close();
-  }
+  return { ...result, problems };
 }
 
 test("density stays even: after 2000 steps every one of 4 × 4 domain cells holds 0.7–1.3× its area's share", async () => {

@@ -1,27 +1,20 @@
 // Golden images of WindParticlePrimitive over the sample typhoon (fixed seed, time and frames), from above and
 // obliquely, with straight and Bézier-smoothed trails; plus log depth off and MSAA against the same goldens.
-import { mkdirSync, readFileSync, rmSync } from "node:fs";
+import { readFileSync, rmSync } from "node:fs";
 import { PNG } from "pngjs";
 import path from "node:path";
-import { main } from "../../../data-tools/cli/main.js";
-import { REPO_ROOT } from "../../../examples/server.js";
-import { DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
-import { describeGoldenCases } from "../harness/golden-suite.js";
-import { openSession } from "../harness/session.js";
+import { DEFAULT_TOLERANCE, diffImages } from "../../support/compare.js";
+import { describeGoldenCases } from "../../support/golden-suite.js";
+import { openSession } from "../../support/render-session.js";
+import { REPO_ROOT } from "../../support/server.js";
+import { writeParticleSampleTiles } from "../../support/tiles.js";
 
 const WORK = path.join(REPO_ROOT, ".tmp/render-particles-typhoon");
 
 /** @type {Awaited<ReturnType<typeof openSession>>} */
 let session;
 beforeAll(async () => {
-  rmSync(WORK, { recursive: true, force: true });
-  mkdirSync(WORK, { recursive: true });
-  const nc = path.join(WORK, "hato-small.nc");
-  const synth = ["synth", "--out", nc, "--resolution", "0.5", "--levels", "1000,850,500,200"];
-  expect(
-    await main([...synth, "--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"]),
-  ).toBe(0);
-  expect(await main(["build", nc, "--out", path.join(WORK, "tiles")])).toBe(0);
+  await writeParticleSampleTiles(WORK);
   session = await openSession();
 });
 afterAll(async () => {

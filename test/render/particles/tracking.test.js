@@ -3,8 +3,8 @@
 // solid-body rotation (RK4 stays on its circles, Euler spirals outwards: measured and asserted as the failure it
 // is), a uniform flow across the antimeridian, an approach to the pole, and a field that changes in time where
 // the GPU must follow the pathline, not the streamline.
-import { FLOWS } from "./flows.js";
-import { openTrackingSession, writeFlows } from "./tracking-session.js";
+import { FLOWS } from "../../support/flows.js";
+import { openTrackingSession, writeFlows } from "../../support/tracking-session.js";
 
 /** @type {Awaited<ReturnType<typeof openTrackingSession>>} */
 let session;

@@ -41,6 +41,6 @@ export async function setup(viewer, CesiumTyphoon, options) {
   const target =
     options.target === "volume"
       ? await import("/test/render/volume/setup.js")
-      : await import("/test/render/particles/setup-typhoon.js");
+      : await import("/test/render/particles/setup.js");
   return target.setup(viewer, CesiumTyphoon, options);
 }

@@ -6,9 +6,9 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import path from "node:path";
 import { PNG } from "pngjs";
-import { REPO_ROOT } from "../../../examples/server.js";
-import { openSession } from "../harness/session.js";
-import { makeSampleTiles } from "../volume/tiles.js";
+import { REPO_ROOT } from "../../support/server.js";
+import { openSession } from "../../support/render-session.js";
+import { makeSampleTiles } from "../../support/tiles.js";
 
 const DUMP = path.join(REPO_ROOT, ".tmp/render-terrain");
 // Volume: across the domain's southern edge (the volume in front of it, 10–10.2° N, is transparent). Particles: just

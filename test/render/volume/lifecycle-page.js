@@ -2,35 +2,9 @@
 // create/destroy cycles, draw calls per frame (hidden, off screen, pick passes),
 // pick(), the legend, and resolution changes.
 /* global Cesium, CesiumTyphoon */
-import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
-import { waitForVolume } from "/test/render/volume/setup.js";
-
-/** Counts live WebGL objects and draw calls by wrapping the context's methods. */
-function instrument(gl) {
-  const live = { texture: 0, framebuffer: 0, program: 0, buffer: 0, renderbuffer: 0 };
-  const counts = { draws: 0 };
-  for (const kind of Object.keys(live)) {
-    const name = kind[0].toUpperCase() + kind.slice(1);
-    const create = gl[`create${name}`].bind(gl);
-    const remove = gl[`delete${name}`].bind(gl);
-    gl[`create${name}`] = () => {
-      live[kind]++;
-      return create();
-    };
-    gl[`delete${name}`] = (object) => {
-      if (object) live[kind]--;
-      return remove(object);
-    };
-  }
-  for (const name of ["drawArrays", "drawElements", "drawArraysInstanced", "drawElementsInstanced"]) {
-    const draw = gl[name].bind(gl);
-    gl[name] = (...args) => {
-      counts.draws++;
-      return draw(...args);
-    };
-  }
-  return { live, counts };
-}
+import { setView } from "/examples/shared/offline-viewer.js";
+import { countDrawCalls, countGlObjects } from "/test/support/page/gl-objects.js";
+import { readableOptions, testViewer, wait, waitForVolume } from "/test/support/page/viewer.js";
 
 /** Renders until two frames in a row make the same number of draw calls; returns that number. */
 async function stableDraws(viewer, counts) {
@@ -40,24 +14,16 @@ async function stableDraws(viewer, counts) {
     viewer.render();
     if (counts.draws === previous && viewer.scene.globe.tilesLoaded) return previous;
     previous = counts.draws;
-    await new Promise((resolve) => setTimeout(resolve, 20));
+    await wait(20);
   }
   throw new Error("draw calls never settled");
 }
 
 export async function runLifecycle(spec) {
-  const container = document.getElementById("viewer");
-  container.style.width = `${spec.width}px`;
-  container.style.height = `${spec.height}px`;
-  const viewer = createOfflineViewer(container, {
-    useDefaultRenderLoop: false,
-    animation: false,
-    timeline: false,
-    msaaSamples: 1,
-    contextOptions: { webgl: { preserveDrawingBuffer: true } },
-  });
+  const viewer = testViewer(spec.width, spec.height, readableOptions());
   const gl = viewer.scene.context._gl;
-  const { live, counts } = instrument(gl);
+  const live = countGlObjects(gl, ["Texture", "Framebuffer", "Program", "Buffer", "Renderbuffer"]).live;
+  const counts = countDrawCalls(gl);
   viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(spec.time);
   setView(viewer, spec.camera);
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
@@ -138,18 +104,16 @@ export async function runLifecycle(spec) {
   const settle = () => [0, 1, 2].forEach(() => viewer.render());
   for (let i = 0; i < 10; i++) await cycle(i);
   settle();
-  out.liveBefore = { ...live };
+  out.liveBefore = live();
   for (let i = 0; i < spec.cycles; i++) await cycle(i);
   settle();
-  out.liveAfter = { ...live };
+  out.liveAfter = live();
   for (let i = 0; i < 50; i++) await cycle(i);
   settle();
-  out.liveAfterMore = { ...live };
+  out.liveAfterMore = live();
   out.destroyed = volume.isDestroyed();
   out.glError = gl.getError();
   viewer.destroy();
   field.destroy();
   return out;
 }
-
-window.runLifecycle = runLifecycle;

@@ -1,42 +1,40 @@
 // The volume inside Cesium's frame: what it draws when hidden, off screen and in
 // pick passes, pick(), the legend, resolution changes, and that 100 create /
 // destroy cycles leave no WebGL object behind.
-import { launchBrowser, openPage } from "../harness/browser.js";
-import { startServer } from "../../../examples/server.js";
-import { makeSampleTiles } from "./tiles.js";
+import { openHarness } from "../../support/harness.js";
+import { makeSampleTiles } from "../../support/tiles.js";
 
 let result;
 let problems;
 beforeAll(async () => {
   const manifest = await makeSampleTiles("sample");
-  const server = await startServer();
-  const chromium = await launchBrowser();
+  const harness = await openHarness();
   try {
-    const opened = await openPage(chromium.browser, `${server.url}/test/render/page.html`, { width: 96, height: 72 });
-    problems = opened.problems;
-    await opened.page.waitForFunction("window.sceneRunnerReady === true");
-    await opened.page.addScriptTag({ type: "module", url: "/test/render/volume/lifecycle-page.js" });
-    await opened.page.waitForFunction("typeof window.runLifecycle === 'function'");
-    result = await opened.page.evaluate((s) => window.runLifecycle(s), {
+    ({ result, problems } = await harness.run({
       width: 96,
       height: 72,
-      time: "2017-08-23T03:00:00Z",
-      camera: { longitude: 114, latitude: 21, height: 2.5e6 },
-      manifest,
-      cycles: 100,
-      volume: {
-        valueRange: [0, 40],
-        maximumSamples: 32,
-        opacityStops: [
-          { position: 0, opacity: 0.1 },
-          { position: 1, opacity: 0.5 },
-        ],
-        pickOpacity: 0.2,
+      module: "/test/render/volume/lifecycle-page.js",
+      exportName: "runLifecycle",
+      spec: {
+        width: 96,
+        height: 72,
+        time: "2017-08-23T03:00:00Z",
+        camera: { longitude: 114, latitude: 21, height: 2.5e6 },
+        manifest,
+        cycles: 100,
+        volume: {
+          valueRange: [0, 40],
+          maximumSamples: 32,
+          opacityStops: [
+            { position: 0, opacity: 0.1 },
+            { position: 1, opacity: 0.5 },
+          ],
+          pickOpacity: 0.2,
+        },
       },
-    });
+    }));
   } finally {
-    await chromium.close();
-    await server.close();
+    await harness.close();
   }
 });
 

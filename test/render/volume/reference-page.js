@@ -4,9 +4,8 @@
 // function and compositing) and returns per-mode error statistics.
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
-import { bareViewer, readCanvas } from "/test/render/harness/bare-scene.js";
-import { waitForVolume } from "/test/render/volume/setup.js";
-import { layoutOf, pixelRays } from "/test/render/volume/cpu-twin.js";
+import { bareViewer, readCanvas, waitForVolume } from "/test/support/page/viewer.js";
+import { layoutOf, pixelRays } from "/test/support/page/cpu-twin.js";
 
 /** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
 function compare(gpu, cpu) {
@@ -97,5 +96,3 @@ export async function runReference(spec) {
   field.destroy();
   return { results, modeDifference, weight, level, size, glError };
 }
-
-window.runReference = runReference;

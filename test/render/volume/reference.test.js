@@ -1,9 +1,8 @@
 // The GPU ray caster against the CPU reference (lib/volume/cpuRayCaster.ts,
 // float64, same geometry, transfer function and compositing) for the same
 // camera, in every interpolation mode, between two time steps (weight 1/3).
-import { launchBrowser, openPage } from "../harness/browser.js";
-import { startServer } from "../../../examples/server.js";
-import { makeSampleTiles } from "./tiles.js";
+import { openHarness } from "../../support/harness.js";
+import { makeSampleTiles } from "../../support/tiles.js";
 
 /**
  * Allowed per-pixel RGB error (0–255) per mode: the mean over the image, the share of pixels off by more than 8, and
@@ -21,35 +20,27 @@ const TOLERANCE = {
 };
 const MODES = Object.keys(TOLERANCE);
 
-let server;
-let chromium;
+let harness;
 const manifests = {};
 beforeAll(async () => {
   manifests.sample = await makeSampleTiles("sample");
   // The same storm model over 165° E – 165° W: the box and its textures cross the antimeridian.
   manifests.antimeridian = await makeSampleTiles("antimeridian", { bbox: "165,5,195,30" });
-  server = await startServer();
-  chromium = await launchBrowser();
+  harness = await openHarness();
 });
 afterAll(async () => {
-  await chromium?.close();
-  await server?.close();
+  await harness?.close();
 });
 
 async function run(spec) {
-  const { page, problems } = await openPage(chromium.browser, `${server.url}/test/render/page.html`, {
+  const { result, problems } = await harness.run({
     width: spec.width,
     height: spec.height,
+    module: "/test/render/volume/reference-page.js",
+    exportName: "runReference",
+    spec,
   });
-  try {
-    await page.waitForFunction("window.sceneRunnerReady === true");
-    await page.addScriptTag({ type: "module", url: "/test/render/volume/reference-page.js" });
-    await page.waitForFunction("typeof window.runReference === 'function'");
-    const result = await page.evaluate((s) => window.runReference(s), spec);
-    return { ...result, problems };
-  } finally {
-    await page.close();
-  }
+  return { ...result, problems };
 }
 
 const VOLUME = {

@@ -2,10 +2,10 @@
 // section, edge enhancement, two clock times. Also checks that a golden
 // really shows the volume, and that the oblique view comes out the same with
 // log depth off and MSAA on.
-import { DEFAULT_TOLERANCE, diffImages } from "../harness/compare.js";
-import { describeGoldenCases } from "../harness/golden-suite.js";
-import { openSession } from "../harness/session.js";
-import { makeSampleTiles } from "./tiles.js";
+import { DEFAULT_TOLERANCE, diffImages } from "../../support/compare.js";
+import { describeGoldenCases } from "../../support/golden-suite.js";
+import { openSession } from "../../support/render-session.js";
+import { makeSampleTiles } from "../../support/tiles.js";
 
 /** @type {Awaited<ReturnType<typeof openSession>>} */
 let session;

@@ -1,5 +1,6 @@
-// The pictures in docs/images/ are made by `npm run docs:pictures` (test/render/pictures.js), never by hand: the
-// fusion goldens are copied in, so that the published docs hold them, and must stay the goldens' current bytes.
+// The pictures in docs/images/ are made by `npm run docs:pictures` (test/bench/docs-pictures/run.js), never by
+// hand: the fusion goldens are copied in, so that the published docs hold them, and must stay the goldens' current
+// bytes.
 import { existsSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 
@@ -9,7 +10,7 @@ const SNAPSHOTS = ["hato-oblique.png", "hato-landfall-top.png", "hato-eyewall-gr
 
 test.each(FUSION_GOLDENS)("docs/images/fusion-%s.png is that render test's current golden", (name) => {
   const copy = readFileSync(join(root, "docs/images", `fusion-${name}.png`));
-  const golden = readFileSync(join(root, "test/render/fusion", name, "expected.png"));
+  const golden = readFileSync(join(root, "test/render/fusion/cases", name, "expected.png"));
   expect([name, copy.equals(golden) ? "current" : "stale: run npm run docs:pictures"]).toEqual([name, "current"]);
 });
 

@@ -30,3 +30,21 @@ describe("examples/server.js", () => {
     expect(response.status).toBe(403);
   });
 });
+
+test("onRequest takes over the requests it answers; the rest are served as files", async () => {
+  const own = await startServer({
+    onRequest(request, response) {
+      if (!request.url?.startsWith("/answered-here")) return false;
+      response.writeHead(418).end("mine");
+      return true;
+    },
+  });
+  try {
+    const taken = await fetch(`${own.url}/answered-here/examples/server.js`);
+    expect([taken.status, await taken.text()]).toEqual([418, "mine"]);
+    const served = await fetch(`${own.url}/examples/server.js`);
+    expect(served.status).toBe(200);
+  } finally {
+    await own.close();
+  }
+});

@@ -1,0 +1,48 @@
+// Browser side of the particle benchmark's cost half: the particles alone on black over the sample typhoon, the
+// clock stepping 5 simulated minutes a frame, for each configuration (count × integrator, trail length, smoothing).
+// Cost is the frame time with the particles minus the empty frame's, median of repeated frames.
+/* global Cesium, CesiumTyphoon */
+import { setView } from "/examples/shared/offline-viewer.js";
+import { bareViewer } from "/test/support/page/viewer.js";
+import { createFrameTimer, overEmpty } from "/test/bench/shared/frame-timer.js";
+
+/**
+ * @param {{ manifest: string, width: number, height: number, time: string, camera: object, configs: object[],
+ *   repeats: number }} spec
+ */
+export async function runParticleCosts(spec) {
+  const viewer = bareViewer(spec.width, spec.height);
+  const start = Cesium.JulianDate.fromIso8601(spec.time);
+  viewer.clock.currentTime = start.clone();
+  setView(viewer, spec.camera);
+  const gl = viewer.scene.context._gl;
+  const timer = createFrameTimer(gl);
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
+  let frame = 0;
+  const render = () => {
+    frame++;
+    viewer.clock.currentTime = Cesium.JulianDate.addSeconds(start, 300 * frame, new Cesium.JulianDate());
+    viewer.render();
+  };
+  render();
+  const empty = await timer.median(render, spec.repeats);
+  const results = [];
+  for (const config of spec.configs) {
+    const particles = viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, ...config }));
+    const firstStep = particles.stepCount;
+    for (let i = 0; i < 300 && particles.stepCount < firstStep + 3; i++) {
+      render();
+      await new Promise((resolve) => setTimeout(resolve, 5));
+    }
+    const cost = await timer.median(render, spec.repeats);
+    results.push({
+      config,
+      ...overEmpty(cost, empty),
+    });
+    viewer.scene.primitives.remove(particles);
+  }
+  const glError = gl.getError();
+  field.destroy();
+  viewer.destroy();
+  return { timer: timer.source, empty, results, glError };
+}

@@ -1,0 +1,144 @@
+// @ts-check
+// npm run bench:tiles — input throughput and peak memory of `typhoon-tiles build`
+// on synthetic Hato files of a few hundred MB (regional) and a few GB (global), NetCDF3 and NetCDF4.
+// Writes docs/bench/tiles.json and docs/bench/tiles.md.
+//
+// Each build runs in its own process (test/bench/tiles/measure-build.js) so its peak
+// RSS is its own. Files are written to $TYPHOON_BENCH_DIR (default: a folder
+// in the OS temp dir) and deleted afterwards unless --keep is given.
+import { spawnSync } from "node:child_process";
+import { mkdirSync, rmSync, statSync, writeFileSync } from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
+const BIN = path.join(ROOT, "data-tools/cli/bin.js");
+const keep = process.argv.includes("--keep");
+const quick = process.argv.includes("--quick");
+const workDir = process.env.TYPHOON_BENCH_DIR ?? path.join(os.tmpdir(), "cesium-typhoon-bench");
+mkdirSync(workDir, { recursive: true });
+
+const LEVELS = "1000,975,950,925,900,850,800,700,600,500,400,300,250,200";
+/**
+ * Synthetic inputs. The 2 GB case is a near-global domain at 0.25° so one time
+ * step is large (about 180 MB of float32 for u, v, w, z), as a user's global
+ * ERA5 download would be; the 100 MB case is the Hato region over many hours.
+ */
+const CASES = [
+  {
+    name: "regional",
+    args: [
+      "--bbox",
+      "95,0,145,40",
+      "--resolution",
+      "0.25",
+      "--levels",
+      LEVELS,
+      "--start",
+      "2017-08-20T00:00:00Z",
+      "--end",
+      "2017-08-24T12:00:00Z",
+      "--step",
+      "3",
+    ],
+  },
+  ...(quick
+    ? []
+    : [
+        {
+          name: "global",
+          args: [
+            "--bbox",
+            "-180,-80,179.75,80",
+            "--resolution",
+            "0.25",
+            "--levels",
+            LEVELS,
+            "--start",
+            "2017-08-22T00:00:00Z",
+            "--end",
+            "2017-08-24T18:00:00Z",
+            "--step",
+            "6",
+          ],
+        },
+      ]),
+];
+const FORMATS = [
+  { name: "netcdf3", synth: "netcdf3-64bit" },
+  { name: "netcdf4", synth: "netcdf4" },
+];
+
+/**
+ * @param {string[]} args
+ * @param {string} label
+ */
+function run(args, label) {
+  const started = process.hrtime.bigint();
+  const result = spawnSync(process.execPath, args, { encoding: "utf8", maxBuffer: 64 * 1024 * 1024 });
+  const seconds = Number(process.hrtime.bigint() - started) / 1e9;
+  if (result.status !== 0) throw new Error(`${label} failed (exit ${result.status}):\n${result.stderr}`);
+  return { seconds, stdout: result.stdout, stderr: result.stderr };
+}
+
+const results = [];
+for (const benchCase of CASES) {
+  for (const format of FORMATS) {
+    const input = path.join(workDir, `${benchCase.name}.${format.name}.nc`);
+    const out = path.join(workDir, `${benchCase.name}.${format.name}.tiles`);
+    rmSync(out, { recursive: true, force: true });
+    console.log(`bench:tiles: writing ${path.basename(input)}`);
+    run([BIN, "synth", "--out", input, "--format", format.synth, "--force", ...benchCase.args], "synth");
+    const inputBytes = statSync(input).size;
+    console.log(`bench:tiles: building tiles from ${(inputBytes / 1e6).toFixed(0)} MB`);
+    const measured = run(
+      [path.join(ROOT, "test/bench/tiles/measure-build.js"), input, "--out", out, "--force"],
+      "build",
+    );
+    const { maxRssBytes, seconds } = JSON.parse(measured.stdout.trim().split("\n").pop() ?? "{}");
+    results.push({
+      case: benchCase.name,
+      format: format.name,
+      inputMB: inputBytes / 1e6,
+      seconds,
+      inputMBps: inputBytes / 1e6 / seconds,
+      peakRssMB: maxRssBytes / 1e6,
+    });
+    console.log(`bench:tiles: ${JSON.stringify(results.at(-1))}`);
+    if (!keep) {
+      rmSync(input, { force: true });
+      rmSync(out, { recursive: true, force: true });
+    }
+  }
+}
+
+const machine = `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, Node ${process.version}`;
+mkdirSync(path.join(ROOT, "docs/bench"), { recursive: true });
+writeFileSync(
+  path.join(ROOT, "docs/bench/tiles.json"),
+  JSON.stringify({ date: new Date().toISOString(), machine, results }, null, 2) + "\n",
+);
+const rows = results.map(
+  (r) =>
+    `| ${r.case} | ${r.format} | ${r.inputMB.toFixed(0)} | ${r.seconds.toFixed(1)} | ${r.inputMBps.toFixed(1)} | ${r.peakRssMB.toFixed(0)} |`,
+);
+writeFileSync(
+  path.join(ROOT, "docs/bench/tiles.md"),
+  [
+    "# typhoon-tiles build: throughput and memory",
+    "",
+    `Measured by \`npm run bench:tiles\` on ${new Date().toISOString().slice(0, 10)}: ${machine}. One build process per row,`,
+    "16-bit tiles of u, v, w (omega converted) and speed derived from u and v; z is read for the level heights. Input MB/s is the NetCDF",
+    "file size over the build's wall time; peak RSS is the build process's maximum resident set size.",
+    "Goals: peak RSS that does not grow with the file size (under 400 MB for the 2 GB files), at least 30 MB/s of input on one core.",
+    "The regional input is 95–145° E, 0–40° N at 0.25°, 14 levels, 3-hourly for 4.5 days; the global one 180° W–180° E, 80° S–80° N",
+    "at 0.25°, 14 levels, 6-hourly for 2.75 days (one time step of one variable is 52 MB of float32).",
+    "",
+    "| input | format | input MB | build s | input MB/s | peak RSS MB |",
+    "| --- | --- | --- | --- | --- | --- |",
+    ...rows,
+    "",
+  ].join("\n"),
+);
+console.log("bench:tiles: wrote docs/bench/tiles.json and docs/bench/tiles.md");

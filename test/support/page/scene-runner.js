@@ -1,0 +1,75 @@
+// Browser side of the render harness: builds the scene a case describes,
+// renders it deterministically and hands back the canvas as a PNG data URL.
+// Rendering is driven by hand (useDefaultRenderLoop: false) so every run
+// draws the same frames with the same camera, clock and seed.
+/* global Cesium */
+import { setView } from "/examples/shared/offline-viewer.js";
+import { readableOptions, renderUntilGlobeLoaded, testViewer } from "/test/support/page/viewer.js";
+
+/** @type {string[]} */
+const webglErrors = [];
+
+function checkWebGLErrors(viewer) {
+  const gl = viewer.scene.context._gl;
+  for (let error = gl.getError(); error !== gl.NO_ERROR; error = gl.getError()) {
+    webglErrors.push(`WebGL error 0x${error.toString(16)}`);
+  }
+}
+
+function renderFrame(viewer) {
+  viewer.resize();
+  viewer.render();
+  checkWebGLErrors(viewer);
+}
+
+/**
+ * @param {{
+ *   width: number, height: number,
+ *   camera: { longitude: number, latitude: number, height: number, heading?: number, pitch?: number, roll?: number },
+ *   time: string, frames?: number, msaaSamples?: number, logarithmicDepthBuffer?: boolean,
+ *   setup?: string, options?: Record<string, unknown>
+ * }} spec
+ */
+async function runScene(spec) {
+  const viewer = testViewer(spec.width, spec.height, readableOptions(spec.msaaSamples ?? 1));
+  window.viewer = viewer;
+  viewer.scene.renderError.addEventListener((_scene, error) => {
+    webglErrors.push(`render error: ${error?.stack ?? error}`);
+  });
+  if (spec.logarithmicDepthBuffer !== undefined) {
+    viewer.scene.logarithmicDepthBuffer = spec.logarithmicDepthBuffer;
+  }
+  viewer.clock.shouldAnimate = false;
+  viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(spec.time);
+  setView(viewer, spec.camera);
+
+  let context = {};
+  if (spec.setup) {
+    const module = await import(spec.setup);
+    context = (await module.setup(viewer, window.CesiumTyphoon, spec.options ?? {})) ?? {};
+  }
+
+  const loadFrames = await renderUntilGlobeLoaded(viewer, () => renderFrame(viewer), 200);
+  for (let frame = 0; frame < (spec.frames ?? 1); frame++) {
+    if (context.beforeFrame) await context.beforeFrame(frame);
+    renderFrame(viewer);
+  }
+  const canvas = viewer.scene.canvas;
+  return {
+    png: canvas.toDataURL("image/png"),
+    width: canvas.width,
+    height: canvas.height,
+    loadFrames,
+    webglErrors: [...webglErrors],
+  };
+}
+
+// Cesium's minified errors reach puppeteer as a bare class name; rethrow with the message and stack.
+window.runScene = async (spec) => {
+  try {
+    return await runScene(spec);
+  } catch (error) {
+    throw new Error(`${error?.name}: ${error?.message}\n${error?.stack ?? ""}`);
+  }
+};
+window.sceneRunnerReady = true;

@@ -1,0 +1,92 @@
+// Browser side of the particle tracking tests and the particles benchmark: builds a Viewer over an analytic flow's
+// tile set, lets the primitive spawn its particles, steps the clock N times by dtS, reads the state textures back
+// before and after, and integrates the same particles on the CPU twin (float64) for comparison.
+/* global Cesium, CesiumTyphoon */
+import { setView } from "/examples/shared/offline-viewer.js";
+import { FLOWS, domainOf } from "/test/support/flows.js";
+import { testViewer, wait } from "/test/support/page/viewer.js";
+
+/**
+ * @param {{ flow: string, manifestUrl: string, integrator: string, count: number, seed: number, dtS: number,
+ *   steps: number, frozen?: boolean, levels?: number[] }} spec
+ */
+export async function runTracking(spec) {
+  const flow = FLOWS[spec.flow];
+  const viewer = testViewer(160, 120);
+  const start = Cesium.JulianDate.fromIso8601(flow.times[0]);
+  viewer.clock.shouldAnimate = false;
+  viewer.clock.currentTime = start.clone();
+  setView(viewer, flow.camera);
+  const context = viewer.scene.context;
+  const caps = { colorBufferFloat: context.colorBufferFloat, textureFloatLinear: context.textureFloatLinear };
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifestUrl, { preferFloatTextures: true });
+  const particles = new CesiumTyphoon.WindParticlePrimitive({
+    field,
+    particleCount: spec.count,
+    integrator: spec.integrator,
+    seed: spec.seed,
+    speedFactor: 0,
+    lifetimeRangeS: [1e9, 1e9],
+    dropRatePerHour: 0,
+    maximumStepS: 1e5,
+    trailLength: 2,
+    levels: spec.levels ?? [0],
+    verticalMotion: spec.verticalMotion ?? false,
+  });
+  viewer.scene.primitives.add(particles);
+  for (let frame = 0; frame < 300 && particles.stepCount === 0; frame++) {
+    viewer.render();
+    await wait(10);
+  }
+  const before = particles.readParticles();
+  if (!before) return { error: "the particles never started", caps };
+  for (let k = 1; k <= spec.steps; k++) {
+    viewer.clock.currentTime = Cesium.JulianDate.addSeconds(start, k * spec.dtS, new Cesium.JulianDate());
+    viewer.render();
+  }
+  const after = particles.readParticles();
+  const glError = context._gl.getError();
+  const cpu = cpuTwin(flow, spec, before);
+  viewer.scene.primitives.remove(particles);
+  field.destroy();
+  viewer.destroy();
+  return {
+    caps,
+    glError,
+    steps: after.step - before.step,
+    before: { position: Array.from(before.position), state: Array.from(before.state) },
+    after: { position: Array.from(after.position), state: Array.from(after.state) },
+    cpu,
+  };
+}
+
+/** The CPU twin from the same start positions: the pathline, and (for comparison) the streamline at t = 0. */
+function cpuTwin(flow, spec, before) {
+  const domain = domainOf(flow);
+  const pathline = [];
+  const streamline = [];
+  const alive = [];
+  const streamAlive = [];
+  const frozen = (lon, lat, h, _t, out) => flow.wind(lon, lat, h, 0, out);
+  const inside = (sampler) => (lon, lat, h, t, out) => {
+    const x = ((((lon - domain.west) % 360) + 360) % 360) + domain.west;
+    const periodic = domain.east - domain.west >= 359.999;
+    const outside = (!periodic && x > domain.east) || lat < domain.south || lat > domain.north;
+    if (outside || h < domain.minimumHeightM || h > domain.maximumHeightM) return false;
+    sampler(x, lat, h, t, out);
+    return true;
+  };
+  for (let i = 0; i < before.count; i++) {
+    const p = new Float64Array([before.position[4 * i], before.position[4 * i + 1], before.position[4 * i + 2]]);
+    const q = new Float64Array(p);
+    const tracker = CesiumTyphoon.trackParticle;
+    const vertical = spec.verticalMotion ?? false;
+    const done = tracker(spec.integrator, p, 0, spec.dtS, spec.steps, inside(flow.wind), domain, vertical);
+    const streamDone = tracker(spec.integrator, q, 0, spec.dtS, spec.steps, inside(frozen), domain, vertical);
+    alive.push(done === spec.steps);
+    streamAlive.push(streamDone === spec.steps);
+    pathline.push(p[0], p[1], p[2]);
+    streamline.push(q[0], q[1], q[2]);
+  }
+  return { pathline, streamline, alive, streamAlive, domain };
+}

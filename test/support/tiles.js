@@ -1,0 +1,152 @@
+// @ts-check
+// Every tile set the browser tests and benchmarks load, written on disk under .tmp/ (which the test server serves):
+// the examples' sample (examples/sample.js, shared with `npm start`), the synthetic Hato cut small by
+// `typhoon-tiles synth` + `build`, the uniform slab of the fusion probes, and the analytic flows of the particle
+// tracking tests (test/support/flows.js). Unit tests of the writer and the loader build theirs in memory instead
+// (test/unit/data-tools/tiles/synthetic.ts, test/unit/lib/support/tileSet.ts).
+import { existsSync, mkdirSync, rmSync } from "node:fs";
+import path from "node:path";
+import { main } from "../../data-tools/cli/main.js";
+import { writeTileSet } from "../../data-tools/tiles/writer.js";
+import { ensureSample, SAMPLE_DIR, SAMPLE_TILES } from "../../examples/sample.js";
+import { gridOf, slabOf } from "./flows.js";
+import { REPO_ROOT } from "./server.js";
+
+export { ensureSample, SAMPLE_DIR, SAMPLE_TILES };
+
+/** The sample's three times, 3 h apart, 2017-08-23 00–06 UTC (the `typhoon-tiles synth` flags). */
+const SAMPLE_TIMES = ["--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06:00:00Z", "--step", "3"];
+
+/**
+ * `typhoon-tiles synth` of the sample typhoon at the sample's three times into `nc`, then `build` into `tiles`.
+ * Throws naming the step that failed.
+ * @param {{ nc: string, tiles: string, levels: string, resolution?: string, bbox?: string }} options
+ *   levels: hPa, comma-separated; resolution: degrees (default synth's); bbox: "west,south,east,north"
+ */
+export async function synthSampleTiles({ nc, tiles, levels, resolution, bbox }) {
+  const synth = ["synth", "--out", nc];
+  if (resolution) synth.push("--resolution", resolution);
+  synth.push("--levels", levels);
+  if (bbox) synth.push("--bbox", bbox);
+  if ((await main([...synth, ...SAMPLE_TIMES])) !== 0) throw new Error(`typhoon-tiles synth failed for ${nc}`);
+  if ((await main(["build", nc, "--out", tiles])) !== 0) throw new Error(`typhoon-tiles build failed for ${nc}`);
+}
+
+/**
+ * The sample typhoon as the particle tests draw it (0.5° cells, four pressure levels, three times), written anew
+ * into `workDir` (emptied first): `workDir/hato-small.nc` and `workDir/tiles/`.
+ * @param {string} workDir
+ */
+export async function writeParticleSampleTiles(workDir) {
+  rmSync(workDir, { recursive: true, force: true });
+  mkdirSync(workDir, { recursive: true });
+  await synthSampleTiles({
+    nc: path.join(workDir, "hato-small.nc"),
+    tiles: path.join(workDir, "tiles"),
+    resolution: "0.5",
+    levels: "1000,850,500,200",
+  });
+}
+
+/** The URL path of a tile set of `makeSampleTiles` under the test server. */
+export function manifestPath(/** @type {string} */ name) {
+  return `/.tmp/render-volume/${name}/tiles/manifest.json`;
+}
+
+/**
+ * The sample typhoon as a small tile set, written once (kept in .tmp/render-volume/<name> for later test files):
+ * 1° cells over the default domain (105–130° E, 10–30° N) unless `resolution` or `bbox` say otherwise, six pressure
+ * levels, three times 3 h apart. Returns the manifest's URL path.
+ * @param {string} name folder under .tmp/render-volume
+ * @param {{ bbox?: string, resolution?: string }} [options]
+ */
+export async function makeSampleTiles(name, options = {}) {
+  const work = path.join(REPO_ROOT, ".tmp/render-volume", name);
+  if (existsSync(path.join(work, "tiles/manifest.json"))) return manifestPath(name);
+  rmSync(work, { recursive: true, force: true });
+  mkdirSync(work, { recursive: true });
+  await synthSampleTiles({
+    nc: path.join(work, "hato.nc"),
+    tiles: path.join(work, "tiles"),
+    resolution: options.resolution ?? "1",
+    levels: "1000,850,700,500,300,200",
+    bbox: options.bbox,
+  });
+  return manifestPath(name);
+}
+
+/**
+ * A 16-bit tile set of a field given by `readSlab` (no source file: empty provenance).
+ * @param {string} outDir
+ * @param {{ grid: any, times: string[], variables: { name: string, units: string, role: any }[],
+ *   readSlab: (variable: string, timeIndex: number) => Promise<Float32Array> }} field
+ */
+export function writeAnalyticTileSet(outDir, { grid, times, variables, readSlab }) {
+  return writeTileSet({
+    outDir,
+    grid,
+    times,
+    variables,
+    readSlab,
+    bits: 16,
+    provenance: { sources: [], conversions: [], options: {} },
+  });
+}
+
+const SLAB_WORK = path.join(REPO_ROOT, ".tmp/render-fusion");
+/** The URL path of the slab's manifest under the test server. */
+export const SLAB_MANIFEST_URL = "/.tmp/render-fusion/slab/manifest.json";
+
+/**
+ * The fusion probes' slab: a uniform wind (20 m/s eastward) on a 10° × 10° box with six levels from 0 to 10 km,
+ * so that the volume is a slab of even opacity and every probe's expected colour follows from the slab's opacity in
+ * front of it. Written anew each call.
+ */
+export async function writeSlabTiles() {
+  const outDir = path.join(SLAB_WORK, "slab");
+  rmSync(outDir, { recursive: true, force: true });
+  mkdirSync(SLAB_WORK, { recursive: true });
+  const longitude = { start: 120, step: 0.5, count: 21 };
+  const latitude = { start: 15, step: 0.5, count: 21 };
+  const heights = [0, 2000, 4000, 6000, 8000, 10000];
+  const cells = longitude.count * latitude.count * heights.length;
+  /** @type {Record<string, number>} */
+  const values = { u: 20, v: 0, speed: 20 };
+  await writeAnalyticTileSet(outDir, {
+    grid: {
+      longitude,
+      latitude,
+      heights,
+      vertical: { name: "height", units: "m", values: heights, heightSource: "height" },
+    },
+    times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z"],
+    variables: [
+      { name: "u", units: "m s-1", role: "u" },
+      { name: "v", units: "m s-1", role: "v" },
+      { name: "speed", units: "m s-1", role: "speed" },
+    ],
+    readSlab: async (variable) => new Float32Array(cells).fill(values[variable]),
+  });
+}
+
+/**
+ * Each analytic flow's tile set (16-bit u and v, and w where it has one) under workDir/<name>, emptying workDir.
+ * @param {Record<string, any>} flows from test/support/flows.js
+ * @param {string} workDir
+ */
+export async function writeFlowTileSets(flows, workDir) {
+  rmSync(workDir, { recursive: true, force: true });
+  mkdirSync(workDir, { recursive: true });
+  for (const [name, flow] of Object.entries(flows)) {
+    await writeAnalyticTileSet(path.join(workDir, name), {
+      grid: gridOf(flow),
+      times: flow.times,
+      variables: [
+        { name: "u", units: "m s-1", role: "u" },
+        { name: "v", units: "m s-1", role: "v" },
+        ...(flow.withW ? [{ name: "w", units: "m s-1", role: "w" }] : []),
+      ],
+      readSlab: async (variable, t) => slabOf(flow, variable, t),
+    });
+  }
+}
