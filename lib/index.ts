@@ -37,7 +37,7 @@ export type {
   VerticalAxis,
 } from "./data/manifestTypes";
 export { TyphoonVolumePrimitive } from "./volume/TyphoonVolumePrimitive";
-export { INTERPOLATION_CODES } from "./volume/volumeDefaults";
+export { INTERPOLATION_CODES } from "./volume/volumeTypes";
 export { VOLUME_DEFAULTS, VOLUME_OPTIONS } from "./volume/volumeOptions";
 export type { VolumeOptionContext } from "./volume/volumeOptions";
 export type {
@@ -50,7 +50,7 @@ export type {
   SilhouetteOptions,
   TyphoonVolumeOptions,
   VolumeOptionValues,
-} from "./volume/volumeDefaults";
+} from "./volume/volumeTypes";
 export type { VolumePickResult } from "./volume/volumePick";
 export { drawVolumeLegend, type VolumeLegendOptions } from "./volume/legend";
 export { formatUnits } from "./legend/formatUnits";

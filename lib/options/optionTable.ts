@@ -1,7 +1,7 @@
 /**
  * The one options pattern of the primitives and the field: a table whose entries carry each option's default and
  * its check (range or enum, in words as error messages say it), one resolve used by constructors, one check used by
- * setters. The tables themselves live beside their owners (volumeDefaults.ts, particleOptions.ts, fieldOptions.ts);
+ * setters. The tables themselves live beside their owners (volumeTypes.ts, particleOptions.ts, fieldOptions.ts);
  * the exported `*_DEFAULTS` objects are read off them, so no default is typed twice.
  *
  * Every failure is a DeveloperError (a caller's bug) of one form: "<who>: <name> must be <expected>, got <value>."

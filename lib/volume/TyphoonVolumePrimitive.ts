@@ -18,7 +18,7 @@ import {
   type SilhouetteOptions,
   type TyphoonVolumeOptions,
   type VolumeOptionValues,
-} from "./volumeDefaults";
+} from "./volumeTypes";
 import { createLayout, isEmptyBox, updateLayout } from "./volumeLayout";
 import { VOLUME_DEFAULTS, VOLUME_OPTIONS, VOLUME_WHO, type VolumeOptionContext } from "./volumeOptions";
 import { pickVolume, type VolumePickResult } from "./volumePick";

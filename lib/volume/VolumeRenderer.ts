@@ -26,7 +26,7 @@ import {
   Texture,
 } from "../cesium/renderer";
 import type { Context, FrameState, RenderState as RenderStateType } from "../cesium/types";
-import { TRANSFER_FUNCTION_SIZE } from "./volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE } from "./volumeTypes";
 import { edgesPrograms, raymarchPrograms, type EdgesShaderKey, type RaymarchShaderKey } from "./volumeShaders";
 import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import type { VolumeUniforms } from "./volumeUniforms";

@@ -7,7 +7,7 @@ import { ellipsoidRoots, geodeticFromCartesian, shellInterval, type Geodetic, ty
 import { sampleNearest, sampleTrilinear, type VolumeValues } from "./cpuSampling";
 import { lookupTransferFunction } from "./transferFunction";
 import { textureCoordinates, type VolumeLayout } from "./volumeLayout";
-import type { InterpolationMode } from "./volumeDefaults";
+import type { InterpolationMode } from "./volumeTypes";
 
 /** What a march needs besides the geometry. */
 export interface MarchSettings {

@@ -5,7 +5,7 @@
 import { DeveloperError } from "cesium";
 import { formatUnits } from "../legend/formatUnits";
 import { drawTickLabels } from "../legend/tickLabels";
-import { TRANSFER_FUNCTION_SIZE } from "./volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE } from "./volumeTypes";
 
 /** Options of {@link drawVolumeLegend}. */
 export interface VolumeLegendOptions {

@@ -4,7 +4,7 @@
  * the reference ray caster sees the very bytes the GPU sees).
  */
 import { Color, DeveloperError } from "cesium";
-import { TRANSFER_FUNCTION_SIZE, type ColorStop, type OpacityStop } from "./volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE, type ColorStop, type OpacityStop } from "./volumeTypes";
 
 const scratchColor = new Color();
 

@@ -5,7 +5,7 @@
  * the shader uniforms, the CPU reference ray caster and pick().
  */
 import type { VolumeBounds } from "../field/fieldTypes";
-import { HEIGHT_TABLE_SIZE, type ClipBounds } from "./volumeDefaults";
+import { HEIGHT_TABLE_SIZE, type ClipBounds } from "./volumeTypes";
 import { longitudeOffset, type ShellBox } from "./shellGeometry";
 import { drawnHeightMap } from "../geometry/drawnHeight";
 

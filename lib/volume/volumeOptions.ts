@@ -27,7 +27,7 @@ import {
   type OpacityStop,
   type SilhouetteOptions,
   type VolumeOptionValues,
-} from "./volumeDefaults";
+} from "./volumeTypes";
 
 /** The name every volume error starts with. */
 export const VOLUME_WHO = "TyphoonVolumePrimitive";

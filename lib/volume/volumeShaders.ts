@@ -13,13 +13,8 @@ import { ShaderProgram, ShaderSource } from "../cesium/renderer";
 import type { Context } from "../cesium/types";
 import { ellipsoidDefines } from "../shaders/ellipsoid";
 import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
-import { ProgramCache, sameShaderKey } from "../shaders/shaderKey";
-import {
-  HEIGHT_TABLE_SIZE,
-  INTERPOLATION_CODES,
-  TRANSFER_FUNCTION_SIZE,
-  type InterpolationMode,
-} from "./volumeDefaults";
+import { ProgramCache } from "../shaders/shaderKey";
+import { HEIGHT_TABLE_SIZE, INTERPOLATION_CODES, TRANSFER_FUNCTION_SIZE, type InterpolationMode } from "./volumeTypes";
 
 /** What changes the ray-march shader's text. */
 export interface RaymarchShaderKey {
@@ -33,9 +28,6 @@ export interface RaymarchShaderKey {
    */
   fusion: "off" | "fused" | "fused-edges";
 }
-
-/** True when two keys ask for the same shader text (compared field by field: no string per frame). */
-export const sameKey: (a: RaymarchShaderKey, b: RaymarchShaderKey) => boolean = sameShaderKey;
 
 /** What changes the edge pass's shader text. */
 export interface EdgesShaderKey {

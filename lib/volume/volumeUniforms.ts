@@ -8,7 +8,7 @@ import { Cartesian2, Cartesian3, Cartesian4 } from "cesium";
 import type { Texture, Texture3D } from "../cesium/types";
 import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import { parseColor } from "./transferFunction";
-import { HEIGHT_TABLE_SIZE, type EdgeOptions, type ResolvedVolumeOptions } from "./volumeDefaults";
+import { HEIGHT_TABLE_SIZE, type EdgeOptions, type ResolvedVolumeOptions } from "./volumeTypes";
 import type { VolumeLayout } from "./volumeLayout";
 
 /** Uniform values of both passes, refreshed in place each frame. */

@@ -4,7 +4,8 @@ import { TyphoonField } from "../../../../lib/field/TyphoonField";
 import { WEBGL2_REQUIRED_MESSAGE } from "../../../../lib/cesium/capabilities";
 import { TyphoonVolumePrimitive } from "../../../../lib/volume/TyphoonVolumePrimitive";
 import { VOLUME_DEFAULTS, VOLUME_OPTIONS } from "../../../../lib/volume/volumeOptions";
-import { raymarchDefines, sameKey } from "../../../../lib/volume/volumeShaders";
+import { sameShaderKey as sameKey } from "../../../../lib/shaders/shaderKey";
+import { raymarchDefines } from "../../../../lib/volume/volumeShaders";
 import type { FrameState } from "../../../../lib/cesium/types";
 import { goodManifest, response } from "../support/tileSet";
 

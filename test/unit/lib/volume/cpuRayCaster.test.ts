@@ -2,7 +2,7 @@ import { marchRay, volumeSource, type MarchSettings } from "../../../../lib/volu
 import { sampleNearest, sampleTrilinear, type VolumeValues } from "../../../../lib/volume/cpuSampling";
 import { cartesianFromGeodetic, type Ray } from "../../../../lib/volume/shellGeometry";
 import { buildTransferFunction } from "../../../../lib/volume/transferFunction";
-import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeTypes";
 import { createLayout, updateLayout } from "../../../../lib/volume/volumeLayout";
 
 const D = Math.PI / 180;

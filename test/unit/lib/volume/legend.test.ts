@@ -1,6 +1,6 @@
 // The volume's legend: tick labels apart from each other and from the units at every canvas width, units formatted.
 import { drawVolumeLegend } from "../../../../lib/volume/legend";
-import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeTypes";
 import { CHAR_PX, fakeCanvas, smallestGapPx } from "../legend/fake-canvas";
 
 const table = new Uint8Array(TRANSFER_FUNCTION_SIZE * 4).fill(255);

@@ -7,7 +7,7 @@ import { metresPerPixelOf } from "../../../../lib/field/viewMetrics";
 import { marchRay, type MarchSettings } from "../../../../lib/volume/cpuRayCaster";
 import { cartesianFromGeodetic, type Ray } from "../../../../lib/volume/shellGeometry";
 import { buildTransferFunction } from "../../../../lib/volume/transferFunction";
-import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeTypes";
 import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeOptions";
 import { createLayout, updateLayout } from "../../../../lib/volume/volumeLayout";
 

@@ -1,6 +1,6 @@
 import { DeveloperError } from "cesium";
 import { buildTransferFunction, checkStops, lookupTransferFunction } from "../../../../lib/volume/transferFunction";
-import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeTypes";
 import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeOptions";
 
 describe("transfer function", () => {

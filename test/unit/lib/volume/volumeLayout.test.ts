@@ -1,5 +1,5 @@
 import * as Cesium from "cesium";
-import { HEIGHT_TABLE_SIZE } from "../../../../lib/volume/volumeDefaults";
+import { HEIGHT_TABLE_SIZE } from "../../../../lib/volume/volumeTypes";
 import {
   createLayout,
   fillHeightTable,

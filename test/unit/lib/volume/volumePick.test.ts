@@ -2,7 +2,7 @@ import { Cartesian2, Cartesian3, JulianDate, Ray } from "cesium";
 import type { TyphoonField } from "../../../../lib/field/TyphoonField";
 import { cartesianFromGeodetic } from "../../../../lib/volume/shellGeometry";
 import { buildTransferFunction } from "../../../../lib/volume/transferFunction";
-import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeDefaults";
+import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeTypes";
 import { VOLUME_DEFAULTS } from "../../../../lib/volume/volumeOptions";
 import { createLayout, updateLayout } from "../../../../lib/volume/volumeLayout";
 import { pickVolume } from "../../../../lib/volume/volumePick";
