@@ -20,7 +20,7 @@ const degrees = (value, positive, negative) => `${Math.abs(value).toFixed(2)}° 
 export function showValueUnderCursor(viewer, layers, element) {
   const field = layers.volume.field;
   const [u, v] = [variableWithRole(field, "u"), variableWithRole(field, "v")];
-  const units = field.variables[u].units;
+  const units = CesiumTyphoon.formatUnits(field.variables[u].units);
   let latest = 0;
   const handler = new Cesium.ScreenSpaceEventHandler(viewer.scene.canvas);
   handler.setInputAction(async (movement) => {
@@ -50,7 +50,10 @@ export function showValueUnderCursor(viewer, layers, element) {
     const compass = COMPASS[Math.round(fromDeg / 45) % 8];
     // The volume's own value too when it shows another variable than the speed.
     const meta = field.variables[volume.variable];
-    const drawn = meta.role === "speed" ? "" : `, ${volume.variable} ${hit.value.toFixed(2)} ${meta.units}`;
+    const drawn =
+      meta.role === "speed"
+        ? ""
+        : `, ${volume.variable} ${hit.value.toFixed(2)} ${CesiumTyphoon.formatUnits(meta.units)}`;
     element.textContent =
       `${place}: wind ${Math.hypot(east, north).toFixed(1)} ${units} from ${Math.round(fromDeg)}° (${compass})` +
       `${drawn}, ${at}`;
