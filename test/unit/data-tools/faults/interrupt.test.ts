@@ -8,6 +8,8 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { main } from "../../../../data-tools/cli/main.js";
 
+// Jest's timeouts here only catch a hang; the waits above are on events, so a slow, busy machine is only slower.
+const HANG_TIMEOUT_MS = 600_000;
 const BIN = fileURLToPath(new URL("../../../../data-tools/cli/bin.js", import.meta.url));
 let dir: string;
 let input: string;
@@ -22,22 +24,32 @@ beforeAll(async () => {
   } finally {
     console.log = log;
   }
-}, 60_000);
+}, HANG_TIMEOUT_MS);
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
 const temporaryFolders = () => readdirSync(dir).filter((name) => name.startsWith(".tiles.tmp-"));
 
-/** Starts a build and sends `signal` once its temporary folder holds tiles (the middle of the run). */
+/**
+ * Starts a build and sends `signal` once its temporary folder holds tiles (the middle of the run). It waits on that
+ * event however long the machine takes, not on a clock; a build that ends before it is seen fails the test.
+ */
 async function buildKilledBy(signal: NodeJS.Signals, out: string) {
   const child = spawn(process.execPath, [BIN, "build", input, "--out", out], { stdio: ["ignore", "pipe", "pipe"] });
   let stderr = "";
   child.stderr.on("data", (chunk) => (stderr += chunk));
-  const exited = new Promise<number | null>((resolve) => child.on("exit", (code) => resolve(code)));
-  for (let i = 0; i < 400; i++) {
+  let exitCode: number | null | undefined;
+  const exited = new Promise<number | null>((resolve) =>
+    child.on("exit", (code) => {
+      exitCode = code;
+      resolve(code);
+    }),
+  );
+  const holdsTiles = () => {
     const [tmp] = temporaryFolders();
-    if (tmp !== undefined && readdirSync(path.join(dir, tmp)).length > 0) break;
-    await new Promise((resolve) => setTimeout(resolve, 10));
-  }
+    return tmp !== undefined && readdirSync(path.join(dir, tmp)).length > 0;
+  };
+  while (exitCode === undefined && !holdsTiles()) await new Promise((resolve) => setTimeout(resolve, 10));
+  expect(exitCode).toBeUndefined();
   expect(temporaryFolders()).toHaveLength(1);
   expect(existsSync(out)).toBe(false);
   child.kill(signal);
@@ -54,21 +66,25 @@ test.each(["SIGINT", "SIGTERM"] as const)(
     expect(existsSync(out)).toBe(false);
     expect(temporaryFolders()).toEqual([]);
   },
-  60_000,
+  HANG_TIMEOUT_MS,
 );
 
-test("SIGKILL mid-build leaves no tile set at --out, and the next run cleans the temporary folder and succeeds", async () => {
-  const out = path.join(dir, "tiles");
-  await buildKilledBy("SIGKILL", out);
-  expect(existsSync(out)).toBe(false);
-  expect(temporaryFolders()).toHaveLength(1);
-  const log = console.log;
-  console.log = () => undefined;
-  try {
-    expect(await main(["build", input, "--out", out])).toBe(0);
-  } finally {
-    console.log = log;
-  }
-  expect(existsSync(path.join(out, "manifest.json"))).toBe(true);
-  expect(temporaryFolders()).toEqual([]);
-}, 60_000);
+test(
+  "SIGKILL mid-build leaves no tile set at --out, and the next run cleans the temporary folder and succeeds",
+  async () => {
+    const out = path.join(dir, "tiles");
+    await buildKilledBy("SIGKILL", out);
+    expect(existsSync(out)).toBe(false);
+    expect(temporaryFolders()).toHaveLength(1);
+    const log = console.log;
+    console.log = () => undefined;
+    try {
+      expect(await main(["build", input, "--out", out])).toBe(0);
+    } finally {
+      console.log = log;
+    }
+    expect(existsSync(path.join(out, "manifest.json"))).toBe(true);
+    expect(temporaryFolders()).toEqual([]);
+  },
+  HANG_TIMEOUT_MS,
+);
