@@ -1,6 +1,6 @@
 // The value under the cursor: where the volume's ray reaches its pick opacity (TyphoonVolumePrimitive.pick), and
 // there the wind speed and the direction it blows from, from the field's u and v, at the clock's time.
-/* global Cesium */
+/* global Cesium, CesiumTyphoon */
 
 const IDLE_TEXT = "Move the cursor over the storm";
 const COMPASS = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"];
