@@ -157,13 +157,73 @@ export async function addTyphoon(viewer: Viewer, url: string): Promise<string> {
 }
 `;
 
+/** A consumer's TypeScript on the Node side: the data-tools API (cesium-typhoon/data-tools) with its types. */
+const DATA_TOOLS_TYPES_CHECK = `import {
+  DataError,
+  pyramidLevels,
+  readManifest,
+  readTile,
+  writeTileSet,
+  type Manifest,
+  type TileValues,
+  type WriteTileSetOptions,
+  type WriteTileSetResult,
+} from "cesium-typhoon/data-tools";
+
+export async function firstTile(dir: string, variable: string): Promise<string> {
+  try {
+    const manifest: Manifest = await readManifest(dir);
+    const tile: TileValues = await readTile(dir, variable, 0, { level: 0, x: 0, y: 0 });
+    const levels: number = pyramidLevels(manifest.grid).length;
+    const write: (options: WriteTileSetOptions) => Promise<WriteTileSetResult> = writeTileSet;
+    return [manifest.times.length, tile.width * tile.height * tile.depth, tile.values.length, levels, write.name].join();
+  } catch (error) {
+    if (error instanceof DataError) return \`\${error.file}: \${error.problem}\`;
+    throw error;
+  }
+}
+`;
+
+/**
+ * In the app, on Node: the data-tools API imported from the installed package (by its export and by the path the
+ * docs used to name), run on the tile set the app's \`npm run tiles\` wrote. Returns what it read and where the
+ * import resolved to.
+ * @param {string} dir
+ */
+export async function runDataToolsInApp(dir) {
+  const script = `import { DataError, readManifest, readTile } from "cesium-typhoon/data-tools";
+const byPath = await import("cesium-typhoon/data-tools/index.js");
+const manifest = await readManifest("dist/tiles");
+const variable = Object.keys(manifest.variables)[0];
+const tile = await readTile("dist/tiles", variable, 0, { level: 0, x: 0, y: 0 });
+const refused = await readTile("dist/tiles", "no-such-variable", 0, { level: 0, x: 0, y: 0 }).then(
+  () => "accepted",
+  (error) => (error instanceof DataError ? "DataError" : String(error)),
+);
+console.log(JSON.stringify({
+  resolved: import.meta.resolve("cesium-typhoon/data-tools"),
+  samePath: byPath.readTile === readTile,
+  times: manifest.times.length,
+  size: [tile.width, tile.height, tile.depth],
+  values: tile.values.length,
+  finite: tile.values.filter(Number.isFinite).length,
+  refused,
+}));
+`;
+  writeFileSync(path.join(dir, "data-tools-check.mjs"), script);
+  const { stdout, ms } = await exec(process.execPath, ["data-tools-check.mjs"], dir);
+  return { ...JSON.parse(stdout.trim().split("\n").pop() ?? "{}"), ms };
+}
+
 /**
  * \`tsc --noEmit\` in the consumer app (the repository's TypeScript, the app's node_modules): the example's
- * JavaScript (// @ts-check) and a strict TypeScript file, with the libraries' declarations checked too.
+ * JavaScript (// @ts-check) and strict TypeScript files for the browser API and the data-tools API, with the
+ * libraries' declarations checked too.
  * @param {string} dir
  */
 export async function typecheckConsumerApp(dir) {
   writeFileSync(path.join(dir, "typhoon-types.ts"), TYPES_CHECK);
+  writeFileSync(path.join(dir, "data-tools-types.ts"), DATA_TOOLS_TYPES_CHECK);
   const tsconfig = {
     compilerOptions: {
       target: "ES2022",
@@ -177,7 +237,7 @@ export async function typecheckConsumerApp(dir) {
       checkJs: true,
       skipLibCheck: false,
     },
-    include: ["typhoon-types.ts", "src/main.js", "src/scene.js"],
+    include: ["typhoon-types.ts", "data-tools-types.ts", "src/main.js", "src/scene.js"],
   };
   writeFileSync(path.join(dir, "tsconfig.json"), JSON.stringify(tsconfig, null, 2));
   const tsc = path.join(REPO_ROOT, "node_modules/typescript/bin/tsc");

@@ -1,9 +1,10 @@
 // The package as a consumer sees it: `npm pack` of the repository, installed into a fresh app (examples/esm/)
 // next to cesium, for the oldest Cesium that peerDependencies admits and the newest on the registry. Each app
-// runs the example's `npm run tiles` (the typhoon-tiles bin from the package) and its rollup build, type-checks
-// a consumer's TypeScript with `tsc --noEmit`, and renders the fused typhoon twice, bundled (ESM) and by script
-// tags (UMD): with no page, console, request or WebGL error, both primitives drawing, and the image matching the
-// one golden (consumer-fused/expected.png, written from the bundled page with the newest Cesium by --update).
+// runs the example's `npm run tiles` (the typhoon-tiles bin from the package) and its rollup build, reads that
+// tile set on Node through the package's data-tools API (cesium-typhoon/data-tools), type-checks a consumer's
+// TypeScript with `tsc --noEmit`, and renders the fused typhoon twice, bundled (ESM) and by script tags (UMD):
+// with no page, console, request or WebGL error, both primitives drawing, and the image matching the one golden
+// (consumer-fused/expected.png, written from the bundled page with the newest Cesium by --update).
 import { readFileSync, rmSync, writeFileSync, existsSync, mkdirSync, readdirSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -22,6 +23,7 @@ import {
   createConsumerApp,
   packRepository,
   registryVersion,
+  runDataToolsInApp,
   typecheckConsumerApp,
 } from "./consumer.js";
 
@@ -113,7 +115,14 @@ describe("the package as npm publishes it", () => {
     );
     expect(REQUIRED.filter((file) => !pack.files.includes(file))).toEqual([]);
     // The entry points package.json names are all in it.
-    const entries = [PKG.main, PKG.module, PKG.types, PKG.unpkg, ...Object.values(PKG.exports["."])];
+    const entries = [
+      PKG.main,
+      PKG.module,
+      PKG.types,
+      PKG.unpkg,
+      ...Object.values(PKG.exports["."]),
+      ...Object.values(PKG.exports["./data-tools"]),
+    ];
     expect(entries.map((entry) => entry.replace(/^\.\//, "")).filter((file) => !pack.files.includes(file))).toEqual([]);
   });
 
@@ -197,6 +206,8 @@ describe.each(CESIUM_VERSIONS)("a consumer app with cesium %s", (cesium) => {
   let build;
   /** @type {Awaited<ReturnType<typeof typecheckConsumerApp>>} */
   let types;
+  /** @type {any} what the data-tools API read on Node in the app, or { error } */
+  let dataTools;
   /** @type {Record<string, any>} each page's render, or { error } */
   const renders = {};
 
@@ -210,6 +221,10 @@ describe.each(CESIUM_VERSIONS)("a consumer app with cesium %s", (cesium) => {
       timings[`${cesium} rollup`] = build.bundleMs;
       timings[`${cesium} tiles`] = build.tilesMs;
     }
+    dataTools =
+      "error" in build
+        ? { error: new Error("not run: the example's build (and its npm run tiles) failed") }
+        : await runDataToolsInApp(app.dir).catch((error) => ({ error }));
     types = await typecheckConsumerApp(app.dir);
     timings[`${cesium} tsc`] = types.ms;
     const server = await startTestServer({ root: app.dir });
@@ -255,6 +270,17 @@ describe.each(CESIUM_VERSIONS)("a consumer app with cesium %s", (cesium) => {
       ].map((match) => `${chunk}: ${match[1]}`),
     );
     expect(bare).toEqual([]);
+  });
+
+  test("on Node, cesium-typhoon/data-tools imports from the installed package and reads the app's tile set", () => {
+    const result = ok(dataTools);
+    console.log(`cesium ${cesium} data-tools: ${JSON.stringify(result)}`);
+    expect(result.resolved).toBe(`file://${app.dir}/node_modules/cesium-typhoon/data-tools/index.js`);
+    expect(result.samePath).toBe(true);
+    expect(result.times).toBeGreaterThan(0);
+    expect(result.values).toBe(result.size[0] * result.size[1] * result.size[2]);
+    expect(result.finite).toBeGreaterThan(0);
+    expect(result.refused).toBe("DataError");
   });
 
   test("the types compile in the consumer's tsc --noEmit (strict, libraries' declarations checked)", () => {
