@@ -78,9 +78,11 @@ export {
   PARTICLE_INTEGRATORS,
   PARTICLE_LIMITS,
   PARTICLE_OPTIONS,
+  PARTICLE_TRAIL_STYLES,
 } from "./particles/particleOptions";
 export type {
   ParticleIntegrator,
+  ParticleTrailStyle,
   ResolvedParticleOptions,
   SpeedColorStop,
   WindParticleOptions,

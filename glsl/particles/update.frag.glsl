@@ -1,7 +1,9 @@
 // Update pass (Fig. 11): one simulation step of every particle, one texel per particle, written to three
 // targets at once: next position, velocity at that position, next state. The life cycle (Fig. 9) runs first:
-// a particle past its lifetime, hit by the drop rate, leaving the domain or entering missing data is
-// respawned at a random place in the visible part of the domain, on one of the spawn heights.
+// a particle past its lifetime, hit by the drop rate, leaving the domain or the view (the visible part of the
+// domain, u_spawnRectDeg) or entering missing data is respawned at a random place in the visible part of the
+// domain, on one of the spawn heights. Never by its speed: particles in calm air stay as long as others, so
+// slow winds keep their share of particles on screen.
 // Needs defined before it: HEIGHT_COUNT, MAXIMUM_SPAWN_LEVELS, SPAWN_ATTEMPTS, [VERTICAL_MOTION]; and the
 // chunks random.chunk.glsl, wind.chunk.glsl and one integrator chunk (bool integrate(...)).
 // Texel layouts: position (lon deg, lat deg, height m, 1); velocity (u, v, w m/s, speed m/s);
@@ -33,6 +35,12 @@ const float SALT_LIFETIME = 1.0;
 const float SALT_AGE = 2.0;
 const float SALT_DROP = 3.0;
 const float SALT_PLACE = 8.0;
+
+// Inside the spawn rectangle (west, south, east, north; east - west <= 360), longitudes taken modulo 360.
+bool insideSpawnRectangle(vec3 p) {
+  float east = mod(p.x - u_spawnRectDeg.x, 360.0);
+  return east <= u_spawnRectDeg.z - u_spawnRectDeg.x && p.y >= u_spawnRectDeg.y && p.y <= u_spawnRectDeg.w;
+}
 
 // Uniform in area over the spawn rectangle (sin of latitude uniform), on the particle's spawn height.
 bool respawn(float index, float weight, out vec3 p, out vec3 windMps) {
@@ -76,7 +84,7 @@ void main() {
     alive = integrate(p, velocity.xyz, u_dtS, u_weight0, u_weightPerS);
     p.x = wrapLongitude(p.x);
     // The wind at the new place: death in missing data now, the colour, and the next step's k1.
-    alive = alive && windAt(p, clamp(u_weight0 + u_dtS * u_weightPerS, 0.0, 1.0), windMps);
+    alive = alive && insideSpawnRectangle(p) && windAt(p, clamp(u_weight0 + u_dtS * u_weightPerS, 0.0, 1.0), windMps);
     if (alive) {
       position = vec4(p, 1.0);
       velocity = vec4(windMps, length(windMps.xy));

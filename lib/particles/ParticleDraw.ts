@@ -32,50 +32,85 @@ import type {
 import type { VolumeBounds } from "../field/fieldTypes";
 import depthPackingChunk from "../../glsl/common/depthPacking.chunk.glsl";
 import drawFrag from "../../glsl/particles/draw.frag.glsl";
-import drawVert from "../../glsl/particles/draw.vert.glsl";
+import headsVert from "../../glsl/particles/heads.vert.glsl";
+import particleChunk from "../../glsl/particles/particle.chunk.glsl";
+import ribbonVert from "../../glsl/particles/ribbon.vert.glsl";
 import { ellipsoidDefines } from "../shaders/ellipsoid";
 import { ProgramCache } from "../shaders/shaderKey";
 import { RAMP_TEXELS, rampToRgba } from "./colorRamp";
-import type { SpeedColorStop } from "./particleOptions";
+import type { ParticleTrailStyle, SpeedColorStop } from "./particleOptions";
 import type { ParticleTextures } from "./ParticleTextures";
 
-/** Quads per trail segment with Bézier smoothing on. */
+/** Strip points per trail segment with Bézier smoothing on. */
 export const SMOOTH_SUBDIVISIONS = 4;
 
-/** Two triangles of a quad: (end 0/1, side −1/+1) per vertex. */
-const QUAD_CORNERS = [0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1];
+/**
+ * Vertices of one particle's triangle strip: the head's tip, then two per strip point (the particle and
+ * `subdivisions` points per stored trail point).
+ */
+export function ribbonVertexCount(trailLength: number, subdivisions: number): number {
+  return 1 + 2 * (1 + trailLength * subdivisions);
+}
 
-/** The corners of `quads` quads in a row: one instance, one particle's head and trail pieces. */
-function cornersOf(quads: number): Float32Array {
-  const corners = new Float32Array(quads * QUAD_CORNERS.length);
-  for (let q = 0; q < quads; q++) corners.set(QUAD_CORNERS, q * QUAD_CORNERS.length);
-  return corners;
+/** Most particles per instance: SwiftShader's cost per instance is then a small share of the draw. */
+export const BATCH_PARTICLES = 1024;
+
+/**
+ * One batch's vertices, as the index of each within the batch (particle × particleVertices + vertex; one float
+ * each, exact below 2²⁴): each particle's strip, its first and last vertex repeated so that the strips of a batch
+ * join into one with zero-area triangles between particles. (Primitive restart in an index buffer, the other way
+ * to draw many strips at once, made the draw 2.2 times slower on SwiftShader: docs/performance.md.) Heads
+ * (`particleVertices` 1) are points and need no joins.
+ */
+export function batchVertices(particles: number, particleVertices: number): Float32Array {
+  if (particleVertices === 1) return Float32Array.from({ length: particles }, (_, i) => i);
+  const vertices = new Float32Array(particles * (particleVertices + 2));
+  let n = 0;
+  for (let particle = 0; particle < particles; particle++) {
+    const first = particle * particleVertices;
+    vertices[n++] = first;
+    for (let v = 0; v < particleVertices; v++) vertices[n++] = first + v;
+    vertices[n++] = first + particleVertices - 1;
+  }
+  return vertices;
+}
+
+/** Vertices per particle for a style: the ribbon's strip, or a head's one point. */
+function particleVerticesOf(key: DrawShaderKey): number {
+  return key.style === "head" ? 1 : ribbonVertexCount(key.trailLength, key.smooth ? SMOOTH_SUBDIVISIONS : 1);
 }
 
 /** What changes the draw shader's text. */
 interface DrawShaderKey {
+  /** Ribbons (head and trail) or heads alone. */
+  style: ParticleTrailStyle;
   /** Points stored per particle. */
   trailLength: number;
-  /** Bézier-smoothed trails ({@link SMOOTH_SUBDIVISIONS} quads per segment) or straight ones. */
+  /** Bézier-smoothed trails ({@link SMOOTH_SUBDIVISIONS} strip points per segment) or straight ones. */
   smooth: boolean;
   /** The scene's logarithmic depth buffer: the draw writes log depth itself. */
   logDepth: boolean;
 }
 
-/** The draw program for `key`: the vertex stage places the quads, the fragment stage packs depth for fusion. */
+/** The draw program for `key`: the vertex stage places the strip or sprite, the fragment stage packs depth for fusion. */
 function createDrawProgram(context: Context, key: DrawShaderKey) {
-  const vertexDefines = [
-    `TRAIL_LENGTH ${key.trailLength}`,
-    `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`,
-    ...ellipsoidDefines(),
-  ];
-  if (key.smooth) vertexDefines.push("SMOOTH_TRAILS");
   const depthDefines = key.logDepth ? ["LOG_DEPTH"] : [];
+  const heads = key.style === "head";
+  const vertexDefines = [...ellipsoidDefines(), ...depthDefines];
+  if (!heads) {
+    vertexDefines.push(`TRAIL_LENGTH ${key.trailLength}`, `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`);
+    if (key.smooth) vertexDefines.push("SMOOTH_TRAILS");
+  }
+  vertexDefines.push(`PARTICLE_VERTICES ${particleVerticesOf(key)}`, `BATCH_PARTICLES ${BATCH_PARTICLES}`);
+  const fragmentDefines = heads ? [...depthDefines, "POINT_HEADS"] : depthDefines;
   return ShaderProgram.fromCache({
     context,
-    vertexShaderSource: new ShaderSource({ sources: [drawVert], defines: [...vertexDefines, ...depthDefines] }),
-    fragmentShaderSource: new ShaderSource({ sources: [depthPackingChunk, drawFrag], defines: depthDefines }),
-    attributeLocations: { a_corner: 0 },
+    vertexShaderSource: new ShaderSource({
+      sources: [particleChunk, heads ? headsVert : ribbonVert],
+      defines: vertexDefines,
+    }),
+    fragmentShaderSource: new ShaderSource({ sources: [depthPackingChunk, drawFrag], defines: fragmentDefines }),
+    attributeLocations: { a_batchVertex: 0 },
   });
 }
 
@@ -91,21 +126,22 @@ export class DrawParameters {
 }
 
 /**
- * The particles' one draw (heads and trails in one instanced DrawCommand, an instance per particle). The fusion
- * step (lib/fusion/) runs it into the shared framebuffer, depth-tested against the scene's depth and writing its
- * own, premultiplied.
+ * The particles' one draw: an instanced DrawCommand, an instance per particle, drawing a triangle strip (head and
+ * trail, `trailStyle: "ribbon"`) or a point sprite (the head alone, `"head"`). The fusion step (lib/fusion/) runs
+ * it into the shared framebuffer, depth-tested against the scene's depth and writing its own, premultiplied.
  */
 export class ParticleDraw {
   readonly params = new DrawParameters();
   readonly command: DrawCommandType;
   private readonly programs = new ProgramCache(createDrawProgram);
-  private readonly key: DrawShaderKey = { trailLength: 0, smooth: false, logDepth: false };
-  private builtQuads = 0;
+  private readonly key: DrawShaderKey = { style: "ribbon", trailLength: 0, smooth: false, logDepth: false };
+  private builtParticleVertices = 0;
   private vertexArray: VertexArray | undefined;
   private rampTexture: TextureType | undefined;
   private readonly rampTexels = new Uint8Array(RAMP_TEXELS * 4);
   private renderState: RenderStateType | undefined;
   private textures: ParticleTextures | undefined;
+  private particleCount = 0;
   /** Bounds of every drawn particle position (the fusion step's culling uses it). */
   readonly boundingSphere = new BoundingSphere();
   private boundsSeen: VolumeBounds | undefined;
@@ -118,7 +154,7 @@ export class ParticleDraw {
       owner,
       // Run by the fusion step, not binned by Cesium; the pass only names where it belongs.
       pass: Pass.OPAQUE,
-      primitiveType: PrimitiveType.TRIANGLES,
+      primitiveType: PrimitiveType.TRIANGLE_STRIP,
       boundingVolume: this.boundingSphere,
       cull: true,
       uniformMap: {
@@ -129,6 +165,7 @@ export class ParticleDraw {
         u_colorRamp: () => this.rampTexture,
         u_speedRangeMps: () => p.speedRangeMps,
         u_textureWidth: () => t()?.width ?? 1,
+        u_particleCount: () => this.particleCount,
         u_textureHeight: () => t()?.height ?? 1,
         u_headSlot: () => p.headSlot,
         u_widthPx: () => p.widthPx,
@@ -162,37 +199,40 @@ export class ParticleDraw {
   }
 
   /**
-   * Makes the command ready to draw `count` particles from `textures`. Performance: compiles the draw shader
-   * only when the trail length, smoothing or log depth changed; otherwise sets a few fields.
+   * Makes the command ready to draw `count` particles from `textures` in `style`. Performance: compiles the draw
+   * shader only when the style, trail length, smoothing or log depth changed; otherwise sets a few fields.
    */
   prepare(
     context: Context,
     textures: ParticleTextures,
     count: number,
+    style: ParticleTrailStyle,
     smooth: boolean,
     logDepth: boolean,
     bounds: VolumeBounds,
   ): void {
     this.textures = textures;
     const key = this.key;
+    key.style = style;
     key.trailLength = textures.trailLength;
     key.smooth = smooth;
     key.logDepth = logDepth;
     const program = this.programs.get(context, key);
-    const subdivisions = smooth ? SMOOTH_SUBDIVISIONS : 1;
-    const quads = 1 + textures.trailLength * subdivisions;
-    if (this.vertexArray === undefined || quads !== this.builtQuads) {
+    const heads = style === "head";
+    const particleVertices = particleVerticesOf(key);
+    if (this.vertexArray === undefined || particleVertices !== this.builtParticleVertices) {
       this.vertexArray?.destroy();
-      const corners = Buffer.createVertexBuffer({
+      const vertices = Buffer.createVertexBuffer({
         context,
-        typedArray: cornersOf(quads),
+        typedArray: batchVertices(BATCH_PARTICLES, particleVertices),
         usage: BufferUsage.STATIC_DRAW,
       });
       this.vertexArray = createVertexArray(context, [
-        { index: 0, vertexBuffer: corners, componentsPerAttribute: 2, componentDatatype: ComponentDatatype.FLOAT },
+        { index: 0, vertexBuffer: vertices, componentsPerAttribute: 1, componentDatatype: ComponentDatatype.FLOAT },
       ]);
-      this.builtQuads = quads;
+      this.builtParticleVertices = particleVertices;
     }
+    this.particleCount = count;
     this.renderState ??= renderStateFromCache({
       depthTest: { enabled: true, func: DepthFunction.LESS },
       depthMask: true,
@@ -200,10 +240,11 @@ export class ParticleDraw {
     });
     this.updateBoundingSphere(bounds);
     const command = this.command;
+    command.primitiveType = heads ? PrimitiveType.POINTS : PrimitiveType.TRIANGLE_STRIP;
     command.shaderProgram = program;
     command.vertexArray = this.vertexArray;
     command.renderState = this.renderState;
-    command.instanceCount = count;
+    command.instanceCount = Math.ceil(count / BATCH_PARTICLES);
   }
 
   private updateBoundingSphere(bounds: VolumeBounds): void {
@@ -227,10 +268,10 @@ export class ParticleDraw {
     this.textures = undefined;
   }
 
-  /** Frees the program, vertex array, buffer, ramp texture and render state. */
+  /** Frees the program, vertex array, buffers, ramp texture and render state. */
   destroy(): void {
     this.programs.destroy();
-    // The vertex array destroys its buffer (Cesium's vertexArrayDestroyable).
+    // The vertex array destroys its buffers (Cesium's vertexArrayDestroyable).
     this.vertexArray?.destroy();
     this.rampTexture?.destroy();
     if (this.renderState !== undefined) releaseRenderState(this.renderState);

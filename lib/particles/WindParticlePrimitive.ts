@@ -34,8 +34,8 @@ export interface ParticleSnapshot {
 
 /**
  * GPU wind particles for CesiumJS (the paper's section 3.2): particles tracked through a {@link TyphoonField} by
- * float32 ping-pong textures updated in GPU passes, drawn as oriented heads with trails of stored positions,
- * coloured by speed.
+ * float32 ping-pong textures updated in GPU passes, drawn as arrow heads with trails of stored positions (a ribbon,
+ * one triangle strip per particle) or as heads alone, coloured by speed.
  *
  * @example
  * const field = await TyphoonField.fromUrl("tiles/manifest.json");
@@ -43,8 +43,9 @@ export interface ParticleSnapshot {
  * particles.setOptions({ widthPx: 2, trailLength: 24 });
  *
  * Performance: per frame one update pass (one texel per particle, see docs/particles.md for the texture fetches
- * of each integrator), a trail copy every `trailIntervalS`, and one instanced draw of
- * count × (1 + trailLength) quads (× 4 trail quads with `smoothTrails`). No allocation per frame.
+ * of each integrator), a trail copy every `trailIntervalS`, and one instanced draw: count strips of
+ * 3 + 2 × trailLength vertices (2 × 4 per stored point with `smoothTrails`), or count point sprites with
+ * `trailStyle: "head"`. No allocation per frame.
  */
 export class WindParticlePrimitive {
   /** The field the particles move through. */
@@ -118,7 +119,7 @@ export class WindParticlePrimitive {
   /**
    * Changes options at run time. Each is checked as in the constructor. Only what depends on a changed option
    * is rebuilt: `particleCount` and `trailLength` reallocate the particle textures (freeing the old ones at once) and
-   * respawn; `seed` and `levels` respawn; `integrator`, `verticalMotion` and `smoothTrails` recompile one shader
+   * respawn; `seed` and `levels` respawn; `integrator`, `verticalMotion`, `trailStyle` and `smoothTrails` recompile one shader
    * on the next frame; `colorRamp` re-uploads 1 KiB; the rest are uniforms.
    */
   setOptions(options: Partial<Omit<WindParticleOptions, "field" | "fusionGroup">>): void {
@@ -265,7 +266,15 @@ export class WindParticlePrimitive {
     );
     d.headSlot = this.headSlot;
     const { opts } = this;
-    this.draw.prepare(context, textures, opts.particleCount, opts.smoothTrails, fs.useLogDepth, this.wind.u!.bounds);
+    this.draw.prepare(
+      context,
+      textures,
+      opts.particleCount,
+      opts.trailStyle,
+      opts.smoothTrails,
+      fs.useLogDepth,
+      this.wind.u!.bounds,
+    );
     this.fusion!.submitParticles(fs, this.draw.command, this.draw.boundingSphere);
   }
 

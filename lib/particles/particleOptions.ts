@@ -24,6 +24,16 @@ export type ParticleIntegrator = "euler" | "rk2" | "rk4";
 /** The integrators, in order of cost. */
 export const PARTICLE_INTEGRATORS: readonly ParticleIntegrator[] = ["euler", "rk2", "rk4"];
 
+/**
+ * How particles are drawn: "ribbon", a head and a trail per particle (one triangle strip each), or "head", the head
+ * alone (one point sprite each), for dense fields of 262,144 particles and more (docs/particles.md: which at which
+ * count).
+ */
+export type ParticleTrailStyle = "ribbon" | "head";
+
+/** The trail styles, the default first. */
+export const PARTICLE_TRAIL_STYLES: readonly ParticleTrailStyle[] = ["ribbon", "head"];
+
 /** A colour stop of the speed ramp: `speedMps` and a CSS colour string. */
 export interface SpeedColorStop {
   readonly speedMps: number;
@@ -46,6 +56,7 @@ export interface WindParticleOptions {
   readonly heightExaggeration?: number;
   readonly integrator?: ParticleIntegrator;
   readonly seed?: number;
+  readonly trailStyle?: ParticleTrailStyle;
   readonly trailLength?: number;
   readonly trailIntervalS?: number;
   readonly widthPx?: number;
@@ -177,13 +188,19 @@ export const PARTICLE_OPTIONS: OptionTable<ResolvedParticleOptions, number> = Ob
   integrator: enumOption<ParticleIntegrator>("rk4", PARTICLE_INTEGRATORS),
   /** Seed of the particles' random numbers (spawn places, lifetimes, drops), an integer < 2²⁴; same seed and steps, same run. */
   seed: integerOption(1, 0, 2 ** 24 - 1),
+  /**
+   * "ribbon" (head and trail, one triangle strip per particle) or "head" (heads alone, one point sprite per
+   * particle: about a quarter of the ribbon's cost at the shortest trail, docs/performance.md). Rebuilds the draw
+   * shader; the trail ring buffer is kept, so switching back shows the trails at once.
+   */
+  trailStyle: enumOption<ParticleTrailStyle>("ribbon", PARTICLE_TRAIL_STYLES),
   /** Stored earlier positions per particle (the trail's points); 2 to 64. Reallocates the trail texture. */
   trailLength: integerOption(12, PARTICLE_LIMITS.minimumTrailLength, PARTICLE_LIMITS.maximumTrailLength),
   /** Simulated seconds between stored trail points (0 … 10⁶), so a trail's length does not depend on the frame rate. */
   trailIntervalS: numberOption(120, 0, 1e6),
   /** Trail width, CSS pixels (0 … 256; times the device pixel ratio on the canvas). */
   widthPx: numberOption(1.5, 0, 256),
-  /** Length of the head quad along the motion, CSS pixels (0 … 256). */
+  /** Length of the head (an arrow's tip ahead of the particle, its base 2 × widthPx wide), CSS pixels (0 … 256). */
   headLengthPx: numberOption(3, 0, 256),
   /** Draw each trail as piecewise quadratic Bézier curves through its stored points (Eq. 11). Rebuilds the draw shader. */
   smoothTrails: booleanOption(false),

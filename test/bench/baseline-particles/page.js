@@ -9,7 +9,7 @@ import * as CesiumTyphoon from "cesium-typhoon";
 import { WindLayer } from "cesium-wind-layer";
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas } from "/test/support/page/viewer.js";
-import { createFrameTimer, rendererName } from "/test/bench/shared/frame-timer.js";
+import { createFrameTimer, median, rendererName } from "/test/bench/shared/frame-timer.js";
 
 // The shared helpers above were written for the UMD build and read the global Cesium.
 globalThis.Cesium = Cesium;
@@ -87,11 +87,16 @@ function litFraction(viewer) {
 const nextTask = () => new Promise((resolve) => setTimeout(resolve, 5));
 
 /**
- * Frame times of ours, theirs and the empty scene with `size²` particles, in blocks that take turns so that
- * machine noise hits all three: per round, each shows alone for one settling frame and `framesPerBlock` timed ones.
- * Both are built once and warmed up together.
- * @param {{ manifest: string, width: number, height: number, time: string, dtS: number, camera: object,
- *   size: number, rounds: number, framesPerBlock: number }} spec
+ * Frame times of our configurations, theirs and the empty scene with `size²` particles, in blocks that take turns
+ * so that machine noise hits all of them: per round, each shows alone for one settling frame and `framesPerBlock`
+ * timed ones, the order rotating. All are built once and warmed up together.
+ * `ours` names our configurations (options over OURS). `matchTrail` sets theirs as long on screen as our trail of
+ * that many points that far apart at the median wind speed (the matched-trail row); otherwise it reaches
+ * headLengthPx, as our head. `simulationOnly` (experiments) never queues those configurations' draw, to time their
+ * simulation alone.
+ * @param {{ manifest: string, width: number, height: number, time: string, dtS: number, camera: any,
+ *   size: number, rounds: number, framesPerBlock: number, ours: Record<string, object>,
+ *   matchTrail?: { points: number, intervalS: number }, simulationOnly?: string[] }} spec
  */
 export async function runCosts(spec) {
   const viewer = bareViewer(spec.width, spec.height);
@@ -103,10 +108,30 @@ export async function runCosts(spec) {
   const heightM = field.grid.heights[OURS.levels[0]] * CesiumTyphoon.PARTICLE_DEFAULTS.heightExaggeration;
   const start = Cesium.JulianDate.fromIso8601(spec.time);
   viewer.clock.currentTime = start.clone();
-  const ours = viewer.scene.primitives.add(
-    new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: spec.size * spec.size, ...OURS }),
+  /** @type {Record<string, { show: boolean }>} */
+  const shown = {};
+  const ours = Object.entries(spec.ours).map(([name, options]) => {
+    const primitive = viewer.scene.primitives.add(
+      new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: spec.size * spec.size, ...OURS, ...options }),
+    );
+    if (spec.simulationOnly?.includes(name)) {
+      // Private, for the experiment that splits simulation from drawing: the draw is never queued.
+      primitive.queueDraw = () => {};
+    }
+    shown[name] = primitive;
+    return primitive;
+  });
+  const metresPerPixel = viewer.camera.getPixelSize(
+    new Cesium.BoundingSphere(Cesium.Cartesian3.fromDegrees(spec.camera.longitude, spec.camera.latitude, heightM), 1),
+    viewer.scene.drawingBufferWidth,
+    viewer.scene.drawingBufferHeight,
   );
-  const theirs = windLayer(viewer, data, { size: spec.size, dtS: spec.dtS, ...OURS, heightM });
+  const medianSpeedMps = median(data.u.array.map((u, i) => Math.hypot(u, data.v.array[i])));
+  const headLengthPx = spec.matchTrail
+    ? (medianSpeedMps * spec.matchTrail.points * spec.matchTrail.intervalS) / metresPerPixel
+    : OURS.headLengthPx;
+  const theirs = windLayer(viewer, data, { size: spec.size, dtS: spec.dtS, ...OURS, headLengthPx, heightM });
+  shown.theirs = theirs;
   let frame = 0;
   const render = () => {
     frame++;
@@ -114,18 +139,20 @@ export async function runCosts(spec) {
     pinStep(theirs);
     viewer.render();
   };
-  // Warm-up: shaders compiled, the field's textures loaded (asynchronously) and a few steps of both.
-  for (let i = 0; i < 300 && (ours.stepCount < 3 || i < 5); i++) {
+  // Warm-up: shaders compiled, the field's textures loaded (asynchronously) and a few steps of each.
+  for (let i = 0; i < 300 && (ours.some((o) => o.stepCount < 3) || i < 5); i++) {
     render();
     await nextTask();
   }
-  const frames = { ours: [], theirs: [], empty: [] };
+  const order = [...Object.keys(shown), "empty"];
+  /** @type {Record<string, number[]>} */
+  const frames = Object.fromEntries(order.map((name) => [name, []]));
+  /** @type {Record<string, number>} */
   const lit = {};
-  const order = ["ours", "theirs", "empty"];
   for (let round = 0; round < spec.rounds; round++) {
-    for (const which of [...order.slice(round % 3), ...order.slice(0, round % 3)]) {
-      ours.show = which === "ours";
-      theirs.show = which === "theirs";
+    const shift = round % order.length;
+    for (const which of [...order.slice(shift), ...order.slice(0, shift)]) {
+      for (const [name, layer] of Object.entries(shown)) layer.show = name === which;
       // A settling frame, waited for like the timed ones (SwiftShader finishes a frame in the background, and the
       // next frame's pixel read would wait for it too): ours steps 0 s on the frame it is shown again.
       await timer.time(render);
@@ -142,8 +169,11 @@ export async function runCosts(spec) {
     lit,
     theirsOptions: { particlesTextureSize: spec.size, speedFactor, lineWidth, lineLength, particleHeight },
     pixelSize: theirs.viewerParameters.pixelSize,
+    metresPerPixel,
+    medianSpeedMps,
+    theirLengthPx: headLengthPx,
   };
-  viewer.scene.primitives.remove(ours);
+  for (const primitive of ours) viewer.scene.primitives.remove(primitive);
   theirs.destroy();
   result.glError = gl.getError();
   field.destroy();

@@ -23,7 +23,7 @@ const OUT = path.join(ROOT, "docs/bench");
 const WORK = path.join(ROOT, ".tmp/bench-baseline-particles");
 const LABEL = "bench:baseline-particles";
 // cesium-wind-layer takes a particle texture size; the count is its square.
-const SIZES = [64, 128, 256];
+const SIZES = [64, 128, 256, 512];
 const ROTATION_STEPS_S = [900, 1800, 3600];
 const TURN_S = 48 * 3600;
 const R = 6371000;
@@ -243,30 +243,72 @@ async function eastwardAccuracy(page, /** @type {string} */ serverUrl) {
   return rows;
 }
 
-/** Frame cost per particle count, ours against theirs, measured side by side. @param {any} page */
+/** The matched-trail row: our trail of this many points a step apart, theirs as long on screen. */
+const MATCHED_TRAIL = { points: 8, intervalS: COST_DT_S };
+
+/**
+ * Frame cost per particle count, ours against theirs, measured side by side: at the shortest trail (our ribbon and
+ * our heads alone against theirs reaching as far as our head) and with matched trails (our ribbon of
+ * MATCHED_TRAIL's points against theirs as long on screen at the median wind speed). @param {any} page
+ */
 async function costs(page, /** @type {string} */ serverUrl) {
   const rows = [];
   let info = { timer: "", renderer: "", cesium: "" };
+  const common = {
+    manifest: `${serverUrl}/examples/data/tiles/manifest.json`,
+    ...COST_SIZE,
+    time: COST_TIME,
+    dtS: COST_DT_S,
+    camera: COST_CAMERA,
+    rounds: COST_ROUNDS,
+    framesPerBlock: COST_FRAMES_PER_BLOCK,
+  };
   for (const size of SIZES) {
-    const r = await page.call("runCosts", {
-      manifest: `${serverUrl}/examples/data/tiles/manifest.json`,
-      ...COST_SIZE,
-      time: COST_TIME,
-      dtS: COST_DT_S,
-      camera: COST_CAMERA,
+    const shortest = await page.call("runCosts", {
+      ...common,
       size,
-      rounds: COST_ROUNDS,
-      framesPerBlock: COST_FRAMES_PER_BLOCK,
+      ours: { ribbon: {}, head: { trailStyle: "head" } },
     });
-    info = { timer: r.timer, renderer: r.renderer, cesium: r.cesium };
-    const emptyMs = median(r.frames.empty);
-    const oursMs = median(r.frames.ours) - emptyMs;
-    const theirsMs = median(r.frames.theirs) - emptyMs;
-    const row = { particles: size * size, oursMs, theirsMs, ratio: theirsMs / oursMs, emptyMs, lit: r.lit };
-    rows.push({ ...row, theirsOptions: r.theirsOptions, theirsPixelSize: r.pixelSize, frames: r.frames });
+    const matched = await page.call("runCosts", {
+      ...common,
+      size,
+      ours: { ribbon: { trailLength: MATCHED_TRAIL.points, trailIntervalS: MATCHED_TRAIL.intervalS } },
+      matchTrail: MATCHED_TRAIL,
+    });
+    info = { timer: shortest.timer, renderer: shortest.renderer, cesium: shortest.cesium };
+    /** Cost of each configuration: its median frame − the median empty frame of the same call. */
+    const costOf = (/** @type {any} */ r) => {
+      const emptyMs = median(r.frames.empty);
+      return Object.fromEntries(Object.entries(r.frames).map(([name, frames]) => [name, median(frames) - emptyMs]));
+    };
+    const a = costOf(shortest);
+    const b = costOf(matched);
+    const row = {
+      particles: size * size,
+      oursMs: a.ribbon,
+      headsMs: a.head,
+      theirsMs: a.theirs,
+      ratio: a.theirs / a.ribbon,
+      headsRatio: a.theirs / a.head,
+      matchedOursMs: b.ribbon,
+      matchedTheirsMs: b.theirs,
+      matchedRatio: b.theirs / b.ribbon,
+      matchedLengthPx: matched.theirLengthPx,
+      emptyMs: median(shortest.frames.empty),
+      lit: shortest.lit,
+      matchedLit: matched.lit,
+    };
+    rows.push({
+      ...row,
+      theirsOptions: shortest.theirsOptions,
+      theirsPixelSize: shortest.pixelSize,
+      frames: { shortest: shortest.frames, matched: matched.frames },
+    });
     console.log(
-      `${LABEL}: ${row.particles} particles: ours ${oursMs.toFixed(1)} ms, theirs ${theirsMs.toFixed(1)} ms, ` +
-        `theirs/ours ${row.ratio.toFixed(3)}`,
+      `${LABEL}: ${row.particles} particles: ribbon ${row.oursMs.toFixed(1)} ms, heads ${row.headsMs.toFixed(1)} ms, ` +
+        `theirs ${row.theirsMs.toFixed(1)} ms (theirs/ribbon ${row.ratio.toFixed(3)}, theirs/heads ` +
+        `${row.headsRatio.toFixed(3)}); matched trails ${row.matchedOursMs.toFixed(1)} against ` +
+        `${row.matchedTheirsMs.toFixed(1)} ms (${row.matchedRatio.toFixed(3)})`,
     );
   }
   return { ...info, rows };
@@ -317,8 +359,11 @@ writeFileSync(
     xLabel: "particles",
     yLabel: "cost per frame (frame − empty frame), ms",
     series: [
-      { name: "ours (WindParticlePrimitive)", key: "oursMs" },
+      { name: "ours, ribbon, 2 points", key: "oursMs" },
+      { name: "ours, heads alone", key: "headsMs" },
       { name: "cesium-wind-layer 0.10.1", key: "theirsMs" },
+      { name: `ours, ribbon, ${MATCHED_TRAIL.points} points`, key: "matchedOursMs" },
+      { name: "cesium-wind-layer, as long", key: "matchedTheirsMs" },
     ].map(({ name, key }) => ({
       name,
       line: true,
@@ -334,6 +379,8 @@ const f = (/** @type {number} */ x, digits = 1) => x.toFixed(digits).replace(/^-
 const first = cost.rows[0];
 const largest = cost.rows[cost.rows.length - 1];
 const ratios = cost.rows.map((/** @type {any} */ r) => r.ratio);
+const headsRatios = cost.rows.map((/** @type {any} */ r) => r.headsRatio);
+const matchedRatios = cost.rows.map((/** @type {any} */ r) => r.matchedRatio);
 const at = (/** @type {string} */ library, /** @type {number} */ dtS) => {
   const row = rotation.find((r) => r.library === library && r.dtS === dtS);
   if (!row) throw new Error(`${LABEL}: no rotation row for ${library} at ${dtS} s`);
@@ -382,22 +429,40 @@ const lines = [
     `lines ${f(clipPx(2 * 0.5 * 2), 2)}–${f(clipPx(2 * 2 * 2), 2)} px wide and ${f(clipPx(20), 1)}–` +
     `${f(clipPx(100), 1)} px long here.`,
   "",
-  `Per count, ${COST_ROUNDS} rounds of blocks (ours alone, theirs alone, neither) in turn, the order rotating each ` +
+  `Per count and run, ${COST_ROUNDS} rounds of blocks (each configuration alone, then neither) in turn, the order rotating each ` +
     `round; a block is one settling frame and ${COST_FRAMES_PER_BLOCK} timed frames. Cost = median of the ` +
     `${COST_ROUNDS * COST_FRAMES_PER_BLOCK} frames with the particles − median of the ` +
-    `${COST_ROUNDS * COST_FRAMES_PER_BLOCK} empty frames of the same count. Both are built and warmed up together ` +
-    "once per count (five frames and three steps of ours at least) and destroyed after it.",
+    `${COST_ROUNDS * COST_FRAMES_PER_BLOCK} empty frames of the same run. All are built and warmed up together ` +
+    "once per run (five frames and three steps of ours at least) and destroyed after it.",
   "",
   "## Cost",
   "",
   "![cost against count](baseline-particles.svg)",
   "",
-  "| particles | ours ms | theirs ms | theirs / ours | empty frame ms | canvas drawn: ours | theirs |",
-  "| --- | --- | --- | --- | --- | --- | --- |",
+  "At the shortest trail: our ribbon of 2 stored points (a strip of 7 vertices a particle: the head's tip and " +
+    'two sides at each of 3 points) and our heads alone (`trailStyle: "head"`, a point sprite a particle), ' +
+    "against theirs reaching as far as our head.",
+  "",
+  "| particles | ribbon ms | heads ms | theirs ms | theirs / ribbon | theirs / heads | empty frame ms | canvas drawn: ribbon | heads | theirs |",
+  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
   ...cost.rows.map(
     (/** @type {any} */ r) =>
-      `| ${r.particles} | ${f(r.oursMs)} | ${f(r.theirsMs)} | ${f(r.ratio, 3)} | ${f(r.emptyMs)} | ` +
-      `${f(100 * r.lit.ours, 0)} % | ${f(100 * r.lit.theirs, 0)} % |`,
+      `| ${r.particles} | ${f(r.oursMs)} | ${f(r.headsMs)} | ${f(r.theirsMs)} | ${f(r.ratio, 3)} | ` +
+      `${f(r.headsRatio, 3)} | ${f(r.emptyMs)} | ${f(100 * r.lit.ribbon, 0)} % | ${f(100 * r.lit.head, 0)} % | ` +
+      `${f(100 * r.lit.theirs, 0)} % |`,
+  ),
+  "",
+  `With matched trails: our ribbon of ${MATCHED_TRAIL.points} points ${MATCHED_TRAIL.intervalS} s apart ` +
+    `(\`trailLength: ${MATCHED_TRAIL.points}\`, \`trailIntervalS: ${MATCHED_TRAIL.intervalS}\`: one point a frame) ` +
+    "against theirs with a `lineLength` as long on screen as our trail at the median wind speed of the level " +
+    `(${f(first.matchedLengthPx, 1)} px here). Measured in a run of its own, interleaved as above.`,
+  "",
+  "| particles | ribbon ms | theirs ms | theirs / ribbon | canvas drawn: ribbon | theirs |",
+  "| --- | --- | --- | --- | --- | --- |",
+  ...cost.rows.map(
+    (/** @type {any} */ r) =>
+      `| ${r.particles} | ${f(r.matchedOursMs)} | ${f(r.matchedTheirsMs)} | ${f(r.matchedRatio, 3)} | ` +
+      `${f(100 * r.matchedLit.ribbon, 0)} % | ${f(100 * r.matchedLit.theirs, 0)} % |`,
   ),
   "",
   "Canvas drawn: the share of pixels that are not black after a block, to check that both draw comparably (theirs " +
@@ -474,11 +539,13 @@ const lines = [
   "## Reading",
   "",
   `On this software renderer cesium-wind-layer's particles cost ${f(Math.min(...ratios), 2)}–` +
-    `${f(Math.max(...ratios), 2)} of ours per frame at the same count, camera, step and on-screen size ` +
-    `(${f(largest.theirsMs, 0)} against ${f(largest.oursMs, 0)} ms at ${largest.particles} particles). It draws ` +
-    "less per particle: one quad (4 vertices, 6 indices) against our 1 + trailLength instanced quads of 6 vertices " +
-    "(3 at trailLength 2), which ours draws through the fusion framebuffer; this benchmark does not split our cost " +
-    "further. It is no more accurate: after one turn at 1800 s its particles are " +
+    `${f(Math.max(...ratios), 2)} of our ribbons per frame at the shortest trail, at the same count, camera, step ` +
+    `and on-screen size (${f(largest.theirsMs, 0)} against ${f(largest.oursMs, 0)} ms at ${largest.particles} ` +
+    `particles), and ${f(Math.min(...matchedRatios), 2)}–${f(Math.max(...matchedRatios), 2)} with matched trails; ` +
+    `our heads alone cost 1/${f(Math.min(...headsRatios), 1)}–1/${f(Math.max(...headsRatios), 1)} of theirs ` +
+    "(a ratio below 1 means theirs is faster). It draws less per particle at the shortest trail: one quad (4 vertices, 6 indices) against our strip " +
+    "of 7 vertices (head, and a trail that fades with age), which ours draws through the fusion framebuffer. " +
+    "It is no more accurate: after one turn at 1800 s its particles are " +
     `${f(at("theirs", 1800).errorKm.median, 2)} km off against our ${f(at("ours", 1800).errorKm.median, 2)} km, ` +
     `${f(at("theirs", 1800).shiftedErrorKm?.median ?? NaN, 2)} km once its half-cell shift is modelled, so its ` +
     "midpoint step itself is about as good as ours; but its field sits half a grid cell north-east of the data (the " +

@@ -112,16 +112,22 @@ export async function createConsumerApp({ cesium, tarball, npmFlags = [] }) {
 
 /**
  * The example's rollup build, with the test's page as a second entry, and its `npm run tiles` (the typhoon-tiles
- * bin from the installed package, writing dist/tiles); then the test page beside index.html.
+ * bin from the installed package, writing dist/tiles); then the test page beside index.html. `bundle: false` makes
+ * the tiles alone, for a test of the script-tag page only (the bundle takes most of the time).
  * @param {string} dir
+ * @param {{ bundle?: boolean }} [options]
  */
-export async function buildConsumerApp(dir) {
+export async function buildConsumerApp(dir, { bundle = true } = {}) {
   const rollup = path.join(dir, "node_modules/rollup/dist/bin/rollup");
-  const bundle = await exec(process.execPath, [rollup, "-c", "-i", "src/main.js", "-i", "src/consumer.js"], dir);
+  const built = bundle
+    ? await exec(process.execPath, [rollup, "-c", "-i", "src/main.js", "-i", "src/consumer.js"], dir)
+    : undefined;
   const tiles = await npm(["run", "tiles"], dir);
-  cpSync(path.join(HERE, "esm-page.html"), path.join(dir, "dist/test.html"));
-  cpSync(PAGE_CSS, path.join(dir, "dist/page.css"));
-  return { tilesMs: tiles.ms, bundleMs: bundle.ms, bundleLog: bundle.stderr };
+  if (built) {
+    cpSync(path.join(HERE, "esm-page.html"), path.join(dir, "dist/test.html"));
+    cpSync(PAGE_CSS, path.join(dir, "dist/page.css"));
+  }
+  return { tilesMs: tiles.ms, bundleMs: built?.ms, bundleLog: built?.stderr };
 }
 
 /** A consumer's TypeScript file: the public API used with its types, under strict settings. */

@@ -337,7 +337,8 @@ describe(`a consumer app with cesium ${TOO_OLD}, older than the supported range`
 
   test("forced past it (--legacy-peer-deps), the script-tag page says which CesiumJS it needs and found", async () => {
     const app = await createConsumerApp({ cesium: TOO_OLD, tarball: pack.tarball, npmFlags: ["--legacy-peer-deps"] });
-    await buildConsumerApp(app.dir);
+    // The script-tag page needs the tiles, not the bundle.
+    await buildConsumerApp(app.dir, { bundle: false });
     const server = await startTestServer({ root: app.dir });
     try {
       const render = await renderPage(`${server.url}/umd/`).catch((error) => ({ error }));

@@ -135,8 +135,8 @@ export async function runProbes(spec) {
     behindPolyline: windowOf(scene, 117.5, polylineLat, POLYLINE_HEIGHT_M),
     overPolyline: windowOf(scene, 118.5, polylineLat, POLYLINE_HEIGHT_M),
   };
-  // Particles are placed so that the middle of their head lands on the probe pixel (heads point east and
-  // reach headLengthPx back from the particle).
+  // Particles are placed so that the middle of their head lands on the probe pixel (heads point east, their
+  // tips headLengthPx ahead of the particle).
   const placed = [
     ["front", HEIGHT.front],
     ["inside", HEIGHT.inside],
@@ -148,7 +148,7 @@ export async function runProbes(spec) {
   const positions = [];
   for (const [name, h] of placed) {
     const [x, y] = probes[name];
-    positions.push(...pointOnRay(scene, x + 5, y, h * EXAGGERATION), h);
+    positions.push(...pointOnRay(scene, x - 5, y, h * EXAGGERATION), h);
   }
   particles.placeParticles(positions);
   const polyline = viewer.entities.add({

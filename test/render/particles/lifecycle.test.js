@@ -79,6 +79,8 @@ test("run-time option changes rebuild only what depends on them", async () => {
     { levels: [1, 2] },
     { integrator: "euler" },
     { smoothTrails: true },
+    { trailStyle: "head" },
+    { trailStyle: "ribbon" },
     { trailLength: 24 },
     { particleCount: 512 },
   ];
@@ -92,6 +94,12 @@ test("run-time option changes rebuild only what depends on them", async () => {
   // One shader each; new textures only where the state's size changes (6 state + 1 trail texture).
   expect([byName.integrator.programs, byName.integrator.textures]).toEqual([1, 0]);
   expect([byName.smoothTrails.programs, byName.smoothTrails.textures]).toEqual([1, 0]);
+  // Heads alone and back: one new shader, then the ribbon's again (cached), and the trail textures are kept.
+  const styles = result.results.filter((r) => r.change === "trailStyle");
+  expect(styles.map((r) => [r.programs, r.textures])).toEqual([
+    [1, 0],
+    [0, 0],
+  ]);
   expect(byName.trailLength.textures).toBe(7);
   expect(byName.particleCount.textures).toBe(7);
   expect(byName.particleCount.count).toBe(512);

@@ -25,6 +25,7 @@ test.each([
   // Enums list their values as the volume's interpolation does.
   ["integrator", "rk3", /integrator must be one of "euler", "rk2", "rk4", got "rk3"/],
   ["trailLength", 1, /trailLength must be an integer in \[2, 64\]/],
+  ["trailStyle", "lines", /trailStyle must be one of "ribbon", "head", got "lines"/],
   // The height mapping's one range, shared with the volume (lib/geometry/drawnHeight.ts): 0 is refused.
   ["heightExaggeration", 0, /heightExaggeration must be a number in \[0.001, 10000\], got 0/],
   ["lifetimeRangeS", [10, 5], /lifetimeRangeS must be \[minimum, maximum\]/],
