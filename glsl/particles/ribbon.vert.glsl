@@ -61,8 +61,8 @@ const int POINT_AFTER_GOOD = 1;
 const int POINT_BAD = 2;
 
 // Strip point i >= 1 (`atWC`) and the one before it on the same segment (`previousWC`, for the direction):
-// POINT_GOOD; POINT_AFTER_GOOD when segment s ends at a point of another life but starts at a good one (`atWC`
-// is then that start); POINT_BAD when it starts at one of another life.
+// POINT_GOOD; POINT_AFTER_GOOD for the first strip point of a segment that ends at a point of another life but
+// starts at a good one (`atWC` is then that start, the last good point); POINT_BAD for the rest of another life.
 int trailPoint(int i, out vec3 previousWC, out vec3 atWC) {
   int segment = (i - 1) / SUBDIVISIONS;
   vec3 start;
@@ -72,7 +72,7 @@ int trailPoint(int i, out vec3 previousWC, out vec3 atWC) {
     // The last good point, where the strip's first point past it collapses; or none (outside the clip volume).
     previousWC = start;
     atWC = start;
-    return startGood ? POINT_AFTER_GOOD : POINT_BAD;
+    return startGood && i - 1 == segment * SUBDIVISIONS ? POINT_AFTER_GOOD : POINT_BAD;
   }
 #ifdef SMOOTH_TRAILS
   vec3 before;
@@ -135,10 +135,8 @@ void drawRibbon() {
   vec3 atWC;
   int status = trailPoint(point, previousWC, atWC);
   if (status != POINT_GOOD) {
-    // Only the first point past the last good one (the first of its segment) collapses onto it; later ones go
-    // outside the clip volume.
-    bool firstOfSegment = (point - 1) - ((point - 1) / SUBDIVISIONS) * SUBDIVISIONS == 0;
-    gl_Position = status == POINT_AFTER_GOOD && firstOfSegment ? toClip(atWC) : CULLED;
+    // The first point past the last good one collapses onto it; later ones go outside the clip volume.
+    gl_Position = status == POINT_AFTER_GOOD ? toClip(atWC) : CULLED;
     return;
   }
   vec4 atClip = toClip(atWC);

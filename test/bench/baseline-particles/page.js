@@ -92,11 +92,10 @@ const nextTask = () => new Promise((resolve) => setTimeout(resolve, 5));
  * timed ones, the order rotating. All are built once and warmed up together.
  * `ours` names our configurations (options over OURS). `matchTrail` sets theirs as long on screen as our trail of
  * that many points that far apart at the median wind speed (the matched-trail row); otherwise it reaches
- * headLengthPx, as our head. `simulationOnly` (experiments) never queues those configurations' draw, to time their
- * simulation alone.
+ * headLengthPx, as our head.
  * @param {{ manifest: string, width: number, height: number, time: string, dtS: number, camera: any,
  *   size: number, rounds: number, framesPerBlock: number, ours: Record<string, object>,
- *   matchTrail?: { points: number, intervalS: number }, simulationOnly?: string[] }} spec
+ *   matchTrail?: { points: number, intervalS: number } }} spec
  */
 export async function runCosts(spec) {
   const viewer = bareViewer(spec.width, spec.height);
@@ -114,10 +113,6 @@ export async function runCosts(spec) {
     const primitive = viewer.scene.primitives.add(
       new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: spec.size * spec.size, ...OURS, ...options }),
     );
-    if (spec.simulationOnly?.includes(name)) {
-      // Private, for the experiment that splits simulation from drawing: the draw is never queued.
-      primitive.queueDraw = () => {};
-    }
     shown[name] = primitive;
     return primitive;
   });
