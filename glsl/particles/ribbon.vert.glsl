@@ -1,6 +1,5 @@
-// Ribbon draw, vertex stage (Fig. 12): each particle is one triangle strip of PARTICLE_VERTICES vertices; the
-// strips of BATCH_PARTICLES particles are one instance, joined by repeating each strip's first and last vertex
-// (ParticleDraw.ts), which makes zero-area triangles between particles. Vertex 0 is
+// Ribbon draw, vertex stage (Fig. 12): each particle is one triangle strip of PARTICLE_VERTICES vertices, drawn
+// as indexed triangles (k, k + 1, k + 2), BATCH_PARTICLES particles an instance (ParticleDraw.ts). Vertex 0 is
 // the head's tip, u_headLengthPx ahead of the particle along its motion (Fig. 12(1)); then two vertices (the
 // ribbon's sides) per point of the trail, from the particle's position through the points stored in the trail
 // ring buffer (Fig. 12(2)), so the first triangle is the head, 2 * u_widthPx wide at its base, and the rest the

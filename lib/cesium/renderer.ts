@@ -76,6 +76,12 @@ interface PrivateCesium {
       sizeInBytes?: number;
       usage: number;
     }): T.Buffer;
+    createIndexBuffer(options: {
+      context: T.Context;
+      typedArray: Uint16Array | Uint32Array;
+      usage: number;
+      indexDatatype: number;
+    }): T.Buffer;
   };
   BufferUsage: { STATIC_DRAW: number; DYNAMIC_DRAW: number; STREAM_DRAW: number };
   Pass: {
@@ -172,10 +178,14 @@ export function clampedSampler(linear: boolean): T.Sampler {
   });
 }
 
-/** `new VertexArray({ context, attributes })`: a vertex array over buffers the caller made (no geometry, no indices). */
-export function createVertexArray(context: T.Context, attributes: readonly T.VertexAttributeSpec[]): T.VertexArray {
+/** `new VertexArray({ context, attributes, indexBuffer })`: a vertex array over buffers the caller made (no geometry); destroying it destroys them. */
+export function createVertexArray(
+  context: T.Context,
+  attributes: readonly T.VertexAttributeSpec[],
+  indexBuffer?: T.Buffer,
+): T.VertexArray {
   const VertexArrayClass = (Cesium as unknown as { VertexArray: new (options: object) => T.VertexArray }).VertexArray;
-  return new VertexArrayClass({ context, attributes });
+  return new VertexArrayClass({ context, attributes, indexBuffer });
 }
 
 /**

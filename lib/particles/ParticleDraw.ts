@@ -5,6 +5,7 @@ import {
   Cartesian3,
   ComponentDatatype,
   DepthFunction,
+  IndexDatatype,
   PixelDatatype,
   PixelFormat,
   PrimitiveType,
@@ -53,26 +54,40 @@ export function ribbonVertexCount(trailLength: number, subdivisions: number): nu
 }
 
 /** Most particles per instance: SwiftShader's cost per instance is then a small share of the draw. */
-export const BATCH_PARTICLES = 1024;
+const MAXIMUM_BATCH_PARTICLES = 1024;
+
+/** Vertex indices of a batch are 16-bit. */
+const INDEX_LIMIT = 1 << 16;
+
+/** Particles per instance for `particleVertices` vertices each: as many as 16-bit indices reach, at most 1,024. */
+export function batchParticles(particleVertices: number): number {
+  return Math.min(MAXIMUM_BATCH_PARTICLES, Math.floor(INDEX_LIMIT / particleVertices));
+}
+
+/** One batch's vertices: the index of each in the batch (particle × particleVertices + vertex), one float each. */
+function batchVertices(count: number): Float32Array {
+  return Float32Array.from({ length: count }, (_, i) => i);
+}
 
 /**
- * One batch's vertices, as the index of each within the batch (particle × particleVertices + vertex; one float
- * each, exact below 2²⁴): each particle's strip, its first and last vertex repeated so that the strips of a batch
- * join into one with zero-area triangles between particles. (Primitive restart in an index buffer, the other way
- * to draw many strips at once, made the draw 2.2 times slower on SwiftShader: docs/performance.md.) Heads
- * (`particleVertices` 1) are points and need no joins.
+ * One batch's triangles: each particle's strip (vertex k, k + 1, k + 2) as indexed triangles, so that every vertex
+ * is shaded once through the vertex cache and no triangle joins two particles. (Measured on SwiftShader: strips
+ * joined by repeated vertices took 1.2–1.8 times as long at 4,096 and 16,384 particles, and primitive restart 2.2
+ * times as long as those; docs/performance.md.)
  */
-export function batchVertices(particles: number, particleVertices: number): Float32Array {
-  if (particleVertices === 1) return Float32Array.from({ length: particles }, (_, i) => i);
-  const vertices = new Float32Array(particles * (particleVertices + 2));
+export function batchTriangleIndices(particles: number, particleVertices: number): Uint16Array {
+  const triangles = particleVertices - 2;
+  const indices = new Uint16Array(particles * triangles * 3);
   let n = 0;
   for (let particle = 0; particle < particles; particle++) {
     const first = particle * particleVertices;
-    vertices[n++] = first;
-    for (let v = 0; v < particleVertices; v++) vertices[n++] = first + v;
-    vertices[n++] = first + particleVertices - 1;
+    for (let k = 0; k < triangles; k++) {
+      indices[n++] = first + k;
+      indices[n++] = first + k + 1;
+      indices[n++] = first + k + 2;
+    }
   }
-  return vertices;
+  return indices;
 }
 
 /** Vertices per particle for a style: the ribbon's strip, or a head's one point. */
@@ -101,7 +116,8 @@ function createDrawProgram(context: Context, key: DrawShaderKey) {
     vertexDefines.push(`TRAIL_LENGTH ${key.trailLength}`, `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`);
     if (key.smooth) vertexDefines.push("SMOOTH_TRAILS");
   }
-  vertexDefines.push(`PARTICLE_VERTICES ${particleVerticesOf(key)}`, `BATCH_PARTICLES ${BATCH_PARTICLES}`);
+  const particleVertices = particleVerticesOf(key);
+  vertexDefines.push(`PARTICLE_VERTICES ${particleVertices}`, `BATCH_PARTICLES ${batchParticles(particleVertices)}`);
   const fragmentDefines = heads ? [...depthDefines, "POINT_HEADS"] : depthDefines;
   return ShaderProgram.fromCache({
     context,
@@ -154,7 +170,7 @@ export class ParticleDraw {
       owner,
       // Run by the fusion step, not binned by Cesium; the pass only names where it belongs.
       pass: Pass.OPAQUE,
-      primitiveType: PrimitiveType.TRIANGLE_STRIP,
+      primitiveType: PrimitiveType.TRIANGLES,
       boundingVolume: this.boundingSphere,
       cull: true,
       uniformMap: {
@@ -222,14 +238,25 @@ export class ParticleDraw {
     const particleVertices = particleVerticesOf(key);
     if (this.vertexArray === undefined || particleVertices !== this.builtParticleVertices) {
       this.vertexArray?.destroy();
+      const batch = batchParticles(particleVertices);
       const vertices = Buffer.createVertexBuffer({
         context,
-        typedArray: batchVertices(BATCH_PARTICLES, particleVertices),
+        typedArray: batchVertices(batch * particleVertices),
         usage: BufferUsage.STATIC_DRAW,
       });
-      this.vertexArray = createVertexArray(context, [
-        { index: 0, vertexBuffer: vertices, componentsPerAttribute: 1, componentDatatype: ComponentDatatype.FLOAT },
-      ]);
+      const indices = heads
+        ? undefined
+        : Buffer.createIndexBuffer({
+            context,
+            typedArray: batchTriangleIndices(batch, particleVertices),
+            usage: BufferUsage.STATIC_DRAW,
+            indexDatatype: IndexDatatype.UNSIGNED_SHORT,
+          });
+      this.vertexArray = createVertexArray(
+        context,
+        [{ index: 0, vertexBuffer: vertices, componentsPerAttribute: 1, componentDatatype: ComponentDatatype.FLOAT }],
+        indices,
+      );
       this.builtParticleVertices = particleVertices;
     }
     this.particleCount = count;
@@ -240,11 +267,11 @@ export class ParticleDraw {
     });
     this.updateBoundingSphere(bounds);
     const command = this.command;
-    command.primitiveType = heads ? PrimitiveType.POINTS : PrimitiveType.TRIANGLE_STRIP;
+    command.primitiveType = heads ? PrimitiveType.POINTS : PrimitiveType.TRIANGLES;
     command.shaderProgram = program;
     command.vertexArray = this.vertexArray;
     command.renderState = this.renderState;
-    command.instanceCount = Math.ceil(count / BATCH_PARTICLES);
+    command.instanceCount = Math.ceil(count / batchParticles(particleVertices));
   }
 
   private updateBoundingSphere(bounds: VolumeBounds): void {
