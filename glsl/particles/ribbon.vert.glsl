@@ -27,17 +27,15 @@ out vec4 v_color;
 ivec2 particleTexel;
 float particleBirth;
 
-// Polyline point k: 0 = the particle's position, k >= 1 = the k-th newest stored point. False for a point of
-// another life.
-bool polylinePoint(int k, out vec3 positionWC) {
+// Polyline point k as stored: 0 = the particle's position, k >= 1 = the k-th newest stored point; (lon deg, lat
+// deg, data height m, birth step), the birth of the particle's current life for k = 0. Converted to positions only
+// where drawn: most points of a young particle are of another life, and end the strip at the price of a fetch.
+vec4 polylineTexel(int k) {
   if (k == 0) {
-    positionWC = toPositionWC(texelFetch(u_position, particleTexel, 0).xyz);
-    return true;
+    return vec4(texelFetch(u_position, particleTexel, 0).xyz, particleBirth);
   }
   int slot = int(mod(u_headSlot - float(k - 1) + float(TRAIL_LENGTH), float(TRAIL_LENGTH)));
-  vec4 point = texelFetch(u_trail, particleTexel + ivec2(0, slot * int(u_textureHeight)), 0);
-  positionWC = toPositionWC(point.xyz);
-  return point.w == particleBirth;
+  return texelFetch(u_trail, particleTexel + ivec2(0, slot * int(u_textureHeight)), 0);
 }
 
 #ifdef SMOOTH_TRAILS
@@ -64,25 +62,26 @@ const int POINT_BAD = 2;
 // starts at a good one (`atWC` is then that start, the last good point); POINT_BAD for the rest of another life.
 int trailPoint(int i, out vec3 previousWC, out vec3 atWC) {
   int segment = (i - 1) / SUBDIVISIONS;
-  vec3 start;
-  vec3 end;
-  bool startGood = polylinePoint(segment, start);
-  if (!startGood || !polylinePoint(segment + 1, end)) {
-    // The last good point, where the strip's first point past it collapses; or none (outside the clip volume).
-    previousWC = start;
-    atWC = start;
-    return startGood && i - 1 == segment * SUBDIVISIONS ? POINT_AFTER_GOOD : POINT_BAD;
+  vec4 startTexel = polylineTexel(segment);
+  vec4 endTexel = polylineTexel(segment + 1);
+  bool startGood = startTexel.w == particleBirth;
+  if (!startGood || endTexel.w != particleBirth) {
+    if (startGood && i - 1 == segment * SUBDIVISIONS) {
+      // The last good point, where the strip's first point past it collapses.
+      atWC = toPositionWC(startTexel.xyz);
+      previousWC = atWC;
+      return POINT_AFTER_GOOD;
+    }
+    return POINT_BAD;
   }
+  vec3 start = toPositionWC(startTexel.xyz);
+  vec3 end = toPositionWC(endTexel.xyz);
 #ifdef SMOOTH_TRAILS
-  vec3 before;
-  vec3 after;
   // Missing neighbours are reflected, so the curve ends exactly at the end points.
-  if (segment == 0 || !polylinePoint(segment - 1, before)) {
-    before = 2.0 * start - end;
-  }
-  if (segment + 1 >= TRAIL_LENGTH || !polylinePoint(segment + 2, after)) {
-    after = 2.0 * end - start;
-  }
+  vec4 beforeTexel = segment == 0 ? vec4(0.0) : polylineTexel(segment - 1);
+  vec3 before = segment > 0 && beforeTexel.w == particleBirth ? toPositionWC(beforeTexel.xyz) : 2.0 * start - end;
+  vec4 afterTexel = segment + 1 >= TRAIL_LENGTH ? vec4(0.0) : polylineTexel(segment + 2);
+  vec3 after = segment + 1 < TRAIL_LENGTH && afterTexel.w == particleBirth ? toPositionWC(afterTexel.xyz) : 2.0 * end - start;
   float t = float(i - segment * SUBDIVISIONS) / float(SUBDIVISIONS);
   atWC = curveAt(before, start, end, after, t);
   previousWC = curveAt(before, start, end, after, t - 1.0 / float(SUBDIVISIONS));
@@ -116,14 +115,13 @@ void drawRibbon() {
   if (state.w < 0.5) {
     return;
   }
-  vec4 velocity = texelFetch(u_velocity, particleTexel, 0);
-  vec4 color = particleColor(state, velocity.w);
   int point = (vertex - 1) / 2;
   float side = vertex - 1 - 2 * point == 0 ? -1.0 : 1.0;
   if (vertex == 0 || point == 0) {
     // The head: its tip ahead of the particle, its base at the particle, across the motion.
-    vec3 headWC;
-    polylinePoint(0, headWC);
+    vec4 velocity = texelFetch(u_velocity, particleTexel, 0);
+    vec4 color = particleColor(state, velocity.w);
+    vec3 headWC = toPositionWC(polylineTexel(0).xyz);
     vec4 headClip = toClip(headWC);
     vec2 direction = windowDirectionOfWind(headWC, headClip, velocity.xy);
     gl_Position = vertex == 0 ? offsetByPx(headClip, direction * u_headLengthPx) : sideOf(headClip, direction, side, 2.0 * u_widthPx);
@@ -138,6 +136,8 @@ void drawRibbon() {
     gl_Position = status == POINT_AFTER_GOOD ? toClip(atWC) : CULLED;
     return;
   }
+  vec4 velocity = texelFetch(u_velocity, particleTexel, 0);
+  vec4 color = particleColor(state, velocity.w);
   vec4 atClip = toClip(atWC);
   vec4 previousClip = toClip(previousWC);
   // Forwards along the motion, as the head's direction, so that the sides do not swap.

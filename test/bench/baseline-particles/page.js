@@ -87,12 +87,40 @@ function litFraction(viewer) {
 const nextTask = () => new Promise((resolve) => setTimeout(resolve, 5));
 
 /**
+ * A fetch for the field that counts its requests in flight, and `settled()`, which resolves once none is: the
+ * field is destroyed only then, as destroying it aborts its requests (which the harness reports as failures).
+ */
+function countingFetch() {
+  let inFlight = 0;
+  /** @type {(() => void)[]} */
+  let waiting = [];
+  const settle = () => {
+    if (inFlight > 0) return;
+    for (const resolve of waiting) resolve();
+    waiting = [];
+  };
+  return {
+    fetch: (/** @type {any[]} */ ...args) => {
+      inFlight++;
+      return fetch(...args).finally(() => {
+        inFlight--;
+        settle();
+      });
+    },
+    settled: () =>
+      new Promise((resolve) => {
+        waiting.push(resolve);
+        settle();
+      }),
+  };
+}
+
+/**
  * Frame times of our configurations, theirs and the empty scene with `size²` particles, in blocks that take turns
  * so that machine noise hits all of them: per round, each shows alone for one settling frame and `framesPerBlock`
  * timed ones, the order rotating. All are built once and warmed up together.
- * `ours` names our configurations (options over OURS). `matchTrail` sets theirs as long on screen as our trail of
- * that many points that far apart at the median wind speed (the matched-trail row); otherwise it reaches
- * headLengthPx, as our head.
+ * `ours` names our configurations (options over OURS). Theirs reaches as far as our head; with `matchTrail` as far
+ * as our head and a trail of that many points that far apart at the median wind speed (the matched-trail row).
  * @param {{ manifest: string, width: number, height: number, time: string, dtS: number, camera: any,
  *   size: number, rounds: number, framesPerBlock: number, ours: Record<string, object>,
  *   matchTrail?: { points: number, intervalS: number } }} spec
@@ -102,7 +130,8 @@ export async function runCosts(spec) {
   setView(viewer, spec.camera);
   const gl = viewer.scene.context._gl;
   const timer = createFrameTimer(gl);
-  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
+  const requests = countingFetch();
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest, { fetch: requests.fetch });
   const data = await windData(field, field.times.indexOf(spec.time), OURS.levels[0]);
   const heightM = field.grid.heights[OURS.levels[0]] * CesiumTyphoon.PARTICLE_DEFAULTS.heightExaggeration;
   const start = Cesium.JulianDate.fromIso8601(spec.time);
@@ -122,9 +151,10 @@ export async function runCosts(spec) {
     viewer.scene.drawingBufferHeight,
   );
   const medianSpeedMps = median(data.u.array.map((u, i) => Math.hypot(u, data.v.array[i])));
-  const headLengthPx = spec.matchTrail
-    ? (medianSpeedMps * spec.matchTrail.points * spec.matchTrail.intervalS) / metresPerPixel
-    : OURS.headLengthPx;
+  // Theirs reaches past the particle as far as our head does, and with matchTrail as far as our head and trail.
+  const headLengthPx =
+    OURS.headLengthPx +
+    (spec.matchTrail ? (medianSpeedMps * spec.matchTrail.points * spec.matchTrail.intervalS) / metresPerPixel : 0);
   const theirs = windLayer(viewer, data, { size: spec.size, dtS: spec.dtS, ...OURS, headLengthPx, heightM });
   shown.theirs = theirs;
   let frame = 0;
@@ -171,6 +201,8 @@ export async function runCosts(spec) {
   for (const primitive of ours) viewer.scene.primitives.remove(primitive);
   theirs.destroy();
   result.glError = gl.getError();
+  await requests.settled();
+  await nextTask();
   field.destroy();
   viewer.destroy();
   return result;

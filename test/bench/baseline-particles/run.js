@@ -454,8 +454,8 @@ const lines = [
   "",
   `With matched trails: our ribbon of ${MATCHED_TRAIL.points} points ${MATCHED_TRAIL.intervalS} s apart ` +
     `(\`trailLength: ${MATCHED_TRAIL.points}\`, \`trailIntervalS: ${MATCHED_TRAIL.intervalS}\`: one point a frame) ` +
-    "against theirs with a `lineLength` as long on screen as our trail at the median wind speed of the level " +
-    `(${f(first.matchedLengthPx, 1)} px here). Measured in a run of its own, interleaved as above.`,
+    "against theirs with a `lineLength` as long on screen as our head and trail at the median wind speed of the " +
+    `level (${f(first.matchedLengthPx, 1)} px here). Measured in a run of its own, interleaved as above.`,
   "",
   "| particles | ribbon ms | theirs ms | theirs / ribbon | canvas drawn: ribbon | theirs |",
   "| --- | --- | --- | --- | --- | --- |",

@@ -27,8 +27,10 @@ export async function runParticleCosts(spec) {
   render();
   const empty = await timer.median(render, spec.repeats);
   const results = [];
-  for (const config of spec.configs) {
+  for (const { simulationOnly, ...config } of spec.configs) {
     const particles = viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, ...config }));
+    // The simulation's share: the same primitive with its draw never queued (its private queueDraw, benchmark only).
+    if (simulationOnly) particles.queueDraw = () => {};
     const firstStep = particles.stepCount;
     for (let i = 0; i < 300 && particles.stepCount < firstStep + 3; i++) {
       render();
@@ -36,7 +38,7 @@ export async function runParticleCosts(spec) {
     }
     const cost = await timer.median(render, spec.repeats);
     results.push({
-      config,
+      config: { ...config, simulationOnly: Boolean(simulationOnly) },
       ...overEmpty(cost, empty),
     });
     viewer.scene.primitives.remove(particles);

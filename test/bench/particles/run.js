@@ -34,9 +34,19 @@ const TYPHOON_RINGS_KM = [30, 50, 75, 100, 150, 250, 400, 600];
 // From what a playing clock gives (a minute a frame) to the one-hour cap on a step (maximumStepS).
 const TYPHOON_STEPS_S = quick ? [300, 1800] : [60, 300, 900, 1800, 3600];
 const COUNTS = quick ? [1024, 16384] : [1024, 4096, 16384, 65536, 262144];
-// 1M particles (the library's limit) take about 20 s a frame in software: measured for the default integrator only,
+// Each count also for heads alone and for the simulation alone (the draw not queued), with the default integrator.
+const STYLES = [{ trailStyle: "head" }, { simulationOnly: true }];
+// 1M particles (the library's limit) take seconds a frame in software: measured for the default integrator only,
 // in a page of its own so that no single page call nears the browser protocol's timeout.
-const MILLION = quick ? [] : [{ particleCount: 1 << 20, integrator: "rk4", trailLength: 2, smoothTrails: false }];
+const MILLION = quick
+  ? []
+  : [{}, ...STYLES].map((style) => ({
+      particleCount: 1 << 20,
+      integrator: "rk4",
+      trailLength: 2,
+      smoothTrails: false,
+      ...style,
+    }));
 
 /** Error after one turn, km: median and 95th percentile over the particles 1° to 6° from the centre. */
 async function accuracy() {
@@ -165,6 +175,9 @@ async function costs() {
     ...COUNTS.flatMap((particleCount) =>
       INTEGRATORS.map((integrator) => ({ particleCount, integrator, trailLength: 2, smoothTrails: false })),
     ),
+    ...COUNTS.flatMap((particleCount) =>
+      STYLES.map((style) => ({ particleCount, integrator: "rk4", trailLength: 2, smoothTrails: false, ...style })),
+    ),
     ...[4, 8, 16, 32].flatMap((trailLength) =>
       [false, true].map((smoothTrails) => ({ particleCount: 4096, integrator: "rk2", trailLength, smoothTrails })),
     ),
@@ -268,17 +281,24 @@ writeFileSync(
     pareto: true,
   }),
 );
+/** A drawn ribbon configuration of this integrator (not heads alone, not the simulation alone). */
+const ribbonOf = (/** @type {string} */ integrator) => (/** @type {any} */ c) =>
+  c.integrator === integrator && c.trailStyle !== "head" && !c.simulationOnly;
 writeFileSync(
   path.join(OUT, "particles-count.svg"),
   scatterChart({
     title: "Particles: frame cost against count (320×240, trail 2)",
     xLabel: "particles",
     yLabel: "cost per frame, ms",
-    series: INTEGRATORS.map((integrator) => ({
-      name: integrator,
+    series: [
+      ...INTEGRATORS.map((integrator) => ({ name: `ribbon, ${integrator}`, kind: ribbonOf(integrator) })),
+      { name: "heads alone, rk4", kind: (/** @type {any} */ c) => c.trailStyle === "head" },
+      { name: "simulation alone, rk4", kind: (/** @type {any} */ c) => c.simulationOnly },
+    ].map(({ name, kind }) => ({
+      name,
       line: true,
       points: cost.results
-        .filter((/** @type {any} */ r) => r.config.integrator === integrator && r.config.trailLength === 2)
+        .filter((/** @type {any} */ r) => r.config.trailLength === 2 && kind(r.config))
         .map((/** @type {any} */ r) => ({ x: r.config.particleCount, y: ms(r) })),
     })),
     logX: true,
@@ -320,11 +340,16 @@ const lines = [
   "",
   "![count](particles-count.svg)",
   "",
-  "| particles | integrator | trail | smooth | cost ms |",
-  "| --- | --- | --- | --- | --- |",
+  'Drawn: `ribbon` (head and trail), `heads` (`trailStyle: "head"`) or `none` (the simulation alone: the same ' +
+    "primitive with its draw never queued).",
+  "",
+  "| particles | integrator | drawn | trail | smooth | cost ms | µs per particle |",
+  "| --- | --- | --- | --- | --- | --- | --- |",
   ...cost.results.map(
     (/** @type {any} */ r) =>
-      `| ${r.config.particleCount} | ${r.config.integrator} | ${r.config.trailLength} | ${r.config.smoothTrails ? "yes" : "no"} | ${ms(r).toFixed(2)} |`,
+      `| ${r.config.particleCount} | ${r.config.integrator} | ` +
+      `${r.config.simulationOnly ? "none" : (r.config.trailStyle ?? "ribbon")} | ${r.config.trailLength} | ` +
+      `${r.config.smoothTrails ? "yes" : "no"} | ${ms(r).toFixed(2)} | ${((1000 * ms(r)) / r.config.particleCount).toFixed(2)} |`,
   ),
   "",
 ];

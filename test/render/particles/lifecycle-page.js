@@ -107,6 +107,66 @@ export async function runDensity({ manifestUrl, steps, count }) {
   return result;
 }
 
+/** Live particles per cell of a cells × cells grid over the canvas, and how many are alive and how many on it. */
+function screenCounts(viewer, snapshot, exaggeration, cells) {
+  const counts = new Array(cells * cells).fill(0);
+  const canvas = viewer.scene.canvas;
+  const window = new Cesium.Cartesian2();
+  let alive = 0;
+  let onScreen = 0;
+  for (let i = 0; i < snapshot.count; i++) {
+    if (snapshot.state[4 * i + 3] !== 1) continue;
+    alive++;
+    const [lon, lat, height] = snapshot.position.subarray(4 * i, 4 * i + 3);
+    const world = Cesium.Cartesian3.fromDegrees(lon, lat, height * exaggeration);
+    if (!Cesium.SceneTransforms.worldToWindowCoordinates(viewer.scene, world, window)) continue;
+    const x = Math.floor((window.x / canvas.clientWidth) * cells);
+    const y = Math.floor((window.y / canvas.clientHeight) * cells);
+    if (x < 0 || y < 0 || x >= cells || y >= cells) continue;
+    onScreen++;
+    counts[x + cells * y]++;
+  }
+  const mean = counts.reduce((a, b) => a + b, 0) / counts.length;
+  const sd = Math.sqrt(counts.reduce((a, c) => a + (c - mean) ** 2, 0) / counts.length);
+  return { counts, alive, onScreen, cv: sd / mean };
+}
+
+/**
+ * The density on screen over a long run in a view of part of the domain: the sample typhoon's calm eye and weak
+ * outer winds seen from above (about 500 km across), `frames` frames of 1,000 simulated s, particles drawn
+ * (ribbons), with the default lifetimes (2 to 6 h, in which a particle crosses much of the view).
+ */
+export async function runScreenDensity({ manifestUrl, frames, count }) {
+  const { viewer, field } = await makeViewer(
+    manifestUrl,
+    { longitude: 114.5, latitude: 21.5, height: 5.0e5, pitch: -90 },
+    "2017-08-23T04:00:00Z",
+  );
+  let wallMs = 0;
+  const particles = new CesiumTyphoon.WindParticlePrimitive({
+    field,
+    particleCount: count,
+    seed: 5,
+    speedFactor: 30000,
+    trailLength: 2,
+    wallClockMs: () => wallMs,
+  });
+  viewer.scene.primitives.add(particles);
+  await start(viewer, particles);
+  const exaggeration = particles.options.heightExaggeration;
+  const first = screenCounts(viewer, particles.readParticles(), exaggeration, 4);
+  for (let k = 0; k < frames; k++) {
+    wallMs += 1000 / 30;
+    viewer.render();
+  }
+  const last = screenCounts(viewer, particles.readParticles(), exaggeration, 4);
+  const result = { first, last, steps: particles.stepCount, glError: viewer.scene.context._gl.getError() };
+  viewer.scene.primitives.remove(particles);
+  field.destroy();
+  viewer.destroy();
+  return result;
+}
+
 /** 100 create / render / destroy cycles: WebGL objects alive after each cycle. */
 export async function runCycles({ manifestUrl, cycles }) {
   const { viewer, field, counter } = await makeViewer(

@@ -47,6 +47,31 @@ test("density stays even: after 2000 steps every one of 4 × 4 domain cells hold
   expect(spread(result.last.ratios)).toBeLessThan(0.3);
 });
 
+test("in a view of part of the domain the particles stay on screen after 1000 frames, and calm air keeps its share", async () => {
+  const count = 2048;
+  const result = await inPage("runScreenDensity", { frames: 1000, count });
+  expect(result.problems).toEqual([]);
+  expect(result.glError).toBe(0);
+  expect(result.steps).toBeGreaterThanOrEqual(1000);
+  const { first, last } = result;
+  const mean = last.onScreen / last.counts.length;
+  const sparsest = Math.min(...last.counts) / mean;
+  console.log(
+    `screen density: on screen ${first.onScreen} → ${last.onScreen} of ${count}; coefficient of variation over 4 × 4 ` +
+      `cells ${first.cv.toFixed(3)} → ${last.cv.toFixed(3)}; sparsest cell ${sparsest.toFixed(2)} × the mean; ` +
+      `counts at the end ${last.counts.join(" ")}`,
+  );
+  expect(last.alive).toBeGreaterThan(0.99 * count);
+  // Particles that leave the view respawn in it: 2011 of 2048 were on screen at the end, 1962 without that
+  // respawn (the rest lie in the view's longitude-latitude rectangle, beyond the screen's corners).
+  expect(last.onScreen).toBeGreaterThan(0.97 * count);
+  // Slow winds do not empty the screen: the sparsest cell (weak outer winds) held 0.71 of the mean.
+  expect(sparsest).toBeGreaterThan(0.5);
+  // The eye's cell holds 2.5 times the mean: the surface inflow converges there (coefficient of variation 0.42
+  // against 0.10 at the start). Clumping past that, into one cell, would pass 1.
+  expect(last.cv).toBeLessThan(0.6);
+});
+
 test("100 create/render/destroy cycles leave no WebGL object behind", async () => {
   const result = await inPage("runCycles", { cycles: 100 });
   expect(result.problems).toEqual([]);
