@@ -122,6 +122,8 @@ export async function buildConsumerApp(dir, { bundle = true } = {}) {
   const built = bundle
     ? await exec(process.execPath, [rollup, "-c", "-i", "src/main.js", "-i", "src/consumer.js"], dir)
     : undefined;
+  // The tiles go to dist/tiles, a folder the bundle would have made.
+  mkdirSync(path.join(dir, "dist"), { recursive: true });
   const tiles = await npm(["run", "tiles"], dir);
   if (built) {
     cpSync(path.join(HERE, "esm-page.html"), path.join(dir, "dist/test.html"));
