@@ -24,6 +24,10 @@ interface ShownPair {
   entry0: LevelTexture | undefined;
   entry1: LevelTexture | undefined;
   result: VolumeTextures | undefined;
+  /** The frame that last asked for this variable (frameNumber, or a count of calls without one). */
+  askedFrame: number;
+  /** Whether that frame was shown what its view wanted (its level and both bracketing steps, every tile in view). */
+  current: boolean;
 }
 
 const scratchBracket: TimeBracket = { index0: 0, index1: 0, weight: 0 };
@@ -68,6 +72,10 @@ export class TyphoonField {
   private readonly needed: Uint8Array[];
   private readonly bounds: VolumeBounds[];
   private destroyed = false;
+  /** The newest frame any variable was asked for in (see {@link tilesLoaded}). */
+  private newestFrame = -1;
+  /** Calls of getVolumeTextures without a frameNumber, which count as frames of their own. */
+  private calls = 0;
 
   private constructor(manifest: Manifest, manifestUrl: string, fetch: FetchLike, options: ResolvedFieldOptions) {
     this.manifest = manifest;
@@ -108,7 +116,13 @@ export class TyphoonField {
     this.textures = new TextureStore(this.tiles, this.options.gpuMemoryBudgetBytes);
     this.tiles.variableNames.forEach((name, i) => this.variableIndex.set(name, i));
     this.formats = this.tiles.variableNames.map(() => undefined);
-    this.shown = this.tiles.variableNames.map(() => ({ entry0: undefined, entry1: undefined, result: undefined }));
+    this.shown = this.tiles.variableNames.map(() => ({
+      entry0: undefined,
+      entry1: undefined,
+      result: undefined,
+      askedFrame: -1,
+      current: false,
+    }));
     this.needed = manifest.tiles.levels.map((level) => new Uint8Array(level.tilesX * level.tilesY));
     const heights = manifest.grid.heights;
     this.bounds = manifest.tiles.levels.map((level) => ({
@@ -202,7 +216,7 @@ export class TyphoonField {
    *   read it before the next call. Performance: no allocation once the textures exist; uploads arriving tiles.
    */
   getVolumeTextures(
-    frameState: FieldView & { readonly context: Context },
+    frameState: FieldView & { readonly context: Context; readonly frameNumber?: number },
     variable: string,
     time: FieldTime,
   ): VolumeTextures | undefined {
@@ -211,7 +225,14 @@ export class TyphoonField {
     const context = frameState.context;
     assertCapabilities(context, "TyphoonField.getVolumeTextures");
     const timeMs = toTimeMs(time, "getVolumeTextures: time");
-    if (!bracketTimeInto(this.timesMs, timeMs, this.options.timeMode, scratchBracket)) return undefined;
+    const shown = this.shown[v];
+    shown.askedFrame = frameState.frameNumber ?? ++this.calls;
+    this.newestFrame = Math.max(this.newestFrame, shown.askedFrame);
+    shown.current = false;
+    if (!bracketTimeInto(this.timesMs, timeMs, this.options.timeMode, scratchBracket)) {
+      shown.current = true; // a time that timeMode "hide" hides needs nothing loaded
+      return undefined;
+    }
     const format = (this.formats[v] ??= chooseTextureFormat(
       context,
       this.manifest.variables[variable],
@@ -223,16 +244,33 @@ export class TyphoonField {
     const entry0 = this.textures.update(context, format, v, index0, level, needed);
     const entry1 = index1 === index0 ? entry0 : this.textures.update(context, format, v, index1, level, needed);
     if (index1 + 1 < this.times.length) this.prefetch(v, index1 + 1, level, needed);
-    const shown = this.shown[v];
     if (entry0 !== undefined && entry1 !== undefined && (entry0 !== shown.entry0 || entry1 !== shown.entry1)) {
       this.show(v, shown, entry0, entry1, index0, index1, level, format);
     }
     const result = shown.result;
+    shown.current =
+      result !== undefined && result.level === level && result.timeIndex0 === index0 && result.timeIndex1 === index1;
     if (result === undefined) return undefined;
     const t0 = this.timesMs[result.timeIndex0];
     const t1 = this.timesMs[result.timeIndex1];
     result.weight = t1 === t0 ? 0 : Math.min(1, Math.max(0, (timeMs - t0) / (t1 - t0)));
     return result;
+  }
+
+  /**
+   * True when every variable asked for in the newest frame was given what that frame's view wanted: the level its
+   * screen-space error chose (within the budget), both bracketing time steps, every tile in view on the GPU. False
+   * while any of it is still loading, and before the first frame. Like Cesium's `Globe.tilesLoaded`: a page that
+   * captures a picture (a regression test, a snapshot) renders until both are true.
+   */
+  get tilesLoaded(): boolean {
+    let asked = false;
+    for (const shown of this.shown) {
+      if (shown.askedFrame !== this.newestFrame) continue;
+      if (!shown.current) return false;
+      asked = true;
+    }
+    return asked;
   }
 
   /** Bytes held now: `gpu` in 3D textures, `cpu` in decoded tiles (bounded by the two memory budgets, see docs/field.md). */

@@ -1,7 +1,7 @@
 // TyphoonField in a real browser: fetches a tile set written by typhoon-tiles,
 // decodes it with the bundled PNG decoder, uploads the bracketing time steps as
 // WebGL2 3D textures, and the texels read back from the GPU equal the tile
-// values (within the tile quantization plus half-float rounding).
+// values (within the tile quantization plus half-float rounding); tilesLoaded says when the view has what it wants.
 /* global Cesium, CesiumTyphoon */
 import { mkdirSync, rmSync } from "node:fs";
 import path from "node:path";
@@ -56,11 +56,27 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
         isDestroyed: () => false,
         destroy() {},
       });
-      for (let frame = 0; frame < 200 && !textures; frame++) {
+      const loadedBeforeAnyFrame = field.tilesLoaded;
+      for (let frame = 0; frame < 200 && !field.tilesLoaded; frame++) {
         viewer.render();
         await wait(20);
       }
       if (!textures) return { error: `no textures after 200 frames; field errors: ${fieldErrors.join("; ")}` };
+      // A time whose earlier step was never requested (01:00, between 00:00 and 03:00): loading again, then loaded.
+      const loadedTime = viewer.clock.currentTime;
+      viewer.clock.currentTime = Cesium.JulianDate.fromIso8601("2017-08-23T01:00:00Z");
+      viewer.render();
+      const loadedAfterJump = field.tilesLoaded;
+      let framesToReload = 1;
+      for (; framesToReload < 200 && !field.tilesLoaded; framesToReload++) {
+        viewer.render();
+        await wait(20);
+      }
+      const reloaded = { before: loadedBeforeAnyFrame, afterJump: loadedAfterJump, frames: framesToReload };
+      reloaded.timeIndex0 = textures.timeIndex0;
+      viewer.clock.currentTime = loadedTime;
+      viewer.render();
+      reloaded.back = field.tilesLoaded;
       const gl = viewer.scene.context._gl;
       const texture1 = textures.texture1;
       // Read every slice of the later step (06:00, time index 2) back through a framebuffer layer.
@@ -87,6 +103,7 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
         glError: gl.getError(),
         sample: field.sample("speed", 117, 20, 1500, viewer.clock.currentTime),
         decodeWorkerCount: field.decodeWorkerCount,
+        reloaded,
       };
       // The same tiles decoded on the main thread give the same values.
       const mainThread = await CesiumTyphoon.TyphoonField.fromUrl(manifestUrl, { decodeWorkers: 0 });
@@ -111,6 +128,13 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
   expect([result.timeIndex0, result.timeIndex1]).toEqual([1, 2]);
   expect(result.weight).toBeCloseTo(1 / 3, 6);
   expect(result.level).toBe(finest);
+  // tilesLoaded: false before any frame and right after a jump to a step not yet loaded, true once it is shown
+  // (the textures then hold the new bracket), and true at once back at a time whose steps are still resident.
+  expect(result.reloaded.before).toBe(false);
+  expect(result.reloaded.afterJump).toBe(false);
+  expect(result.reloaded.frames).toBeLessThan(200);
+  expect(result.reloaded.timeIndex0).toBe(0);
+  expect(result.reloaded.back).toBe(true);
   expect(result.size).toEqual(result.expectedSize);
   // R16F keeps 11 significant bits: allow the tile error plus half-float rounding.
   const tileError = manifest.variables.speed.maxError;

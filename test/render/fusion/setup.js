@@ -14,6 +14,7 @@ export async function setup(viewer, CesiumTyphoon, options) {
   viewer.scene.primitives.add(particles);
   await waitForVolume(viewer, field, volume.variable);
   return {
+    field,
     async beforeFrame(frame) {
       if (!particles.show) return;
       for (let tries = 0; frame === 0 && particles.stepCount === 0 && tries < 300; tries++) {

@@ -13,6 +13,8 @@ export async function setup(viewer, CesiumTyphoon, options) {
   viewer.scene.primitives.add(particles);
   window.particles = particles;
   return {
+    // Hidden particles ask the field for nothing, so there is nothing to wait for.
+    field: particles.show ? field : undefined,
     async beforeFrame(frame) {
       // The first frame waits for the field's textures and the particles' first (spawning) step.
       const waiting = frame === 0 && particles.show;

@@ -11,6 +11,7 @@ export async function setup(viewer, CesiumTyphoon, options) {
   window.volume = volume;
   await waitForVolume(viewer, field, volume.variable);
   return {
+    field,
     beforeFrame(frame) {
       if (options.change && frame === options.change.frame) Object.assign(volume, options.change.volume);
     },

@@ -4,7 +4,12 @@
 // draws the same frames with the same camera, clock and seed.
 /* global Cesium */
 import { setView } from "/examples/shared/offline-viewer.js";
-import { readableOptions, renderUntilGlobeLoaded, testViewer } from "/test/support/page/viewer.js";
+import {
+  readableOptions,
+  renderUntilFieldLoaded,
+  renderUntilGlobeLoaded,
+  testViewer,
+} from "/test/support/page/viewer.js";
 
 /** @type {string[]} */
 const webglErrors = [];
@@ -20,6 +25,27 @@ function renderFrame(viewer) {
   viewer.resize();
   viewer.render();
   checkWebGLErrors(viewer);
+}
+
+/**
+ * Renders until the globe has loaded with the layers the setup added hidden: those frames only wait for imagery
+ * (the fake wall clocks do not advance in them), and drawing a volume and particles in each was most of a case's
+ * time. Then a setup that returns its `field` is rendered until the field has what the view wants. Returns the
+ * frames rendered for the globe.
+ */
+async function renderGlobeAlone(viewer) {
+  const primitives = viewer.scene.primitives;
+  const shown = [];
+  for (let index = 0; index < primitives.length; index++) {
+    const primitive = primitives.get(index);
+    if (primitive.show === true) shown.push(primitive);
+  }
+  for (const primitive of shown) primitive.show = false;
+  try {
+    return await renderUntilGlobeLoaded(viewer, () => renderFrame(viewer), 200);
+  } finally {
+    for (const primitive of shown) primitive.show = true;
+  }
 }
 
 /**
@@ -49,7 +75,8 @@ async function runScene(spec) {
     context = (await module.setup(viewer, window.CesiumTyphoon, spec.options ?? {})) ?? {};
   }
 
-  const loadFrames = await renderUntilGlobeLoaded(viewer, () => renderFrame(viewer), 200);
+  const loadFrames = await renderGlobeAlone(viewer);
+  if (context.field) await renderUntilFieldLoaded(viewer, context.field, () => renderFrame(viewer));
   for (let frame = 0; frame < (spec.frames ?? 1); frame++) {
     if (context.beforeFrame) await context.beforeFrame(frame);
     renderFrame(viewer);

@@ -124,6 +124,19 @@ export async function renderUntilGlobeLoaded(viewer, renderFrame = () => viewer.
   throw new Error(`globe tiles still loading after ${maxFrames} frames`);
 }
 
+/**
+ * Renders with `renderFrame` until `field.tilesLoaded` (the view's level, both bracketing steps, every tile in view
+ * on the GPU), pausing between frames for tile requests and decodes; throws after `maxFrames`.
+ */
+export async function renderUntilFieldLoaded(viewer, field, renderFrame = () => viewer.render(), maxFrames = 300) {
+  for (let frame = 0; frame < maxFrames; frame++) {
+    renderFrame();
+    if (field.tilesLoaded) return frame + 1;
+    await wait(20);
+  }
+  throw new Error(`the field's tiles still loading after ${maxFrames} frames`);
+}
+
 /** Renders until the field hands out textures for the clock's time (tiles stream in over frames). */
 export async function waitForVolume(viewer, field, variable) {
   for (let frame = 0; frame < 300; frame++) {
