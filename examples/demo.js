@@ -26,7 +26,8 @@ async function start() {
     return;
   }
   const saved = readUrlState();
-  const viewer = createOfflineViewer("viewer");
+  // The scene-mode picker: the particles draw in 2D and Columbus view too (docs/scene-modes.md).
+  const viewer = createOfflineViewer("viewer", { sceneModePicker: true });
   window.viewer = viewer;
   setView(viewer, { longitude: 114, latitude: 12.5, height: 1600000, pitch: -50 });
   const tiles = new URLSearchParams(location.search).get("tiles") ?? "./data/tiles/manifest.json";

@@ -59,14 +59,17 @@ export {
   renderReferenceImage,
   marchRay,
   volumeSource,
+  GLOBE_GEOMETRY,
+  type RayGeometry,
   type MarchSettings,
   type RayAt,
   type SampleVisitor,
   type ValueSource,
 } from "./volume/cpuRayCaster";
 export type { VolumeValues } from "./volume/cpuSampling";
+export { mapRayGeometry } from "./volume/mapGeometry";
 export { createLayout, updateLayout, type VolumeLayout } from "./volume/volumeLayout";
-export type { Ray, ShellBox } from "./volume/shellGeometry";
+export type { Geodetic, Ray, ShellBox } from "./volume/shellGeometry";
 export { ParticleVolumeFusion } from "./fusion/ParticleVolumeFusion";
 export type { FusedVolume, FusionResourceCounts } from "./fusion/ParticleVolumeFusion";
 export { DEFAULT_HEIGHT_EXAGGERATION, HEIGHT_EXAGGERATION_OPTION } from "./geometry/drawnHeight";

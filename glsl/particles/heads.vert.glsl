@@ -23,12 +23,14 @@ void main() {
   v_headShape = vec2(1.0);
   ivec2 particleTexel = particleTexelOf(max(particle, 0));
   vec4 state = texelFetch(u_state, particleTexel, 0);
-  if (particle >= 0 && state.w >= 0.5) {
+  vec3 head = texelFetch(u_position, particleTexel, 0).xyz;
+  if (particle >= 0 && state.w >= 0.5 && onMap(head.xy)) {
     vec4 velocity = texelFetch(u_velocity, particleTexel, 0);
-    vec3 headWC = toPositionWC(texelFetch(u_position, particleTexel, 0).xyz);
+    mapReferenceLongitude = head.x;
+    vec3 headWC = toPositionWC(head);
     vec4 headClip = toClip(headWC);
     if (headClip.w > 0.0) {
-      vec2 direction = windowDirectionOfWind(headWC, headClip, velocity.xy);
+      vec2 direction = windowDirectionOfWind(head, headWC, headClip, velocity.xy);
       float sidePx = max(max(u_headLengthPx, 2.0 * u_widthPx), 1.0);
       gl_Position = offsetByPx(headClip, direction * 0.5 * u_headLengthPx);
       gl_PointSize = sidePx * czm_pixelRatio;

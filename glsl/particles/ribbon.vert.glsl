@@ -112,18 +112,20 @@ void drawRibbon() {
   particleTexel = particleTexelOf(particle);
   vec4 state = texelFetch(u_state, particleTexel, 0);
   particleBirth = state.z;
-  if (state.w < 0.5) {
+  vec3 head = polylineTexel(0).xyz;
+  if (state.w < 0.5 || !onMap(head.xy)) {
     return;
   }
+  mapReferenceLongitude = head.x;
   int point = (vertex - 1) / 2;
   float side = vertex - 1 - 2 * point == 0 ? -1.0 : 1.0;
   if (vertex == 0 || point == 0) {
     // The head: its tip ahead of the particle, its base at the particle, across the motion.
     vec4 velocity = texelFetch(u_velocity, particleTexel, 0);
     vec4 color = particleColor(state, velocity.w);
-    vec3 headWC = toPositionWC(polylineTexel(0).xyz);
+    vec3 headWC = toPositionWC(head);
     vec4 headClip = toClip(headWC);
-    vec2 direction = windowDirectionOfWind(headWC, headClip, velocity.xy);
+    vec2 direction = windowDirectionOfWind(head, headWC, headClip, velocity.xy);
     gl_Position = vertex == 0 ? offsetByPx(headClip, direction * u_headLengthPx) : sideOf(headClip, direction, side, 2.0 * u_widthPx);
     v_color = color;
     return;

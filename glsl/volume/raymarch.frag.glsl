@@ -2,7 +2,9 @@
 // the typhoon domain, sampled in the chosen interpolation mode, classified by the
 // transfer function and composited front to back (Eq. 2-3, with the corrected
 // alpha'_{i+1} = alpha'_i + (1 - alpha'_i) alpha_i). Stops at the globe (its depth
-// texture, else the ellipsoid). Writes premultiplied RGBA at every pixel (zero off the volume, so the offscreen
+// texture, else the ellipsoid). In 2D and Columbus view the same march runs through the box of map coordinates
+// (docs/scene-modes.md): only where a ray enters and leaves, and how a point becomes longitude, latitude and height,
+// change; opacity is per voxel, so the projection's stretch changes nothing of the opacity model. Writes premultiplied RGBA at every pixel (zero off the volume, so the offscreen
 // target of the edge pass needs no clear).
 // Fused (FUSION), each ray also stops at the scene's depth (opaque primitives), covers only this frustum's slab,
 // and composites the nearest particle in where it reaches it (Eq. 12), at every pixel, since this pass is then
@@ -32,6 +34,63 @@ uniform vec4 u_march;
 uniform float u_maximumSamples;
 // (strength, exponent).
 uniform vec2 u_silhouette;
+// 2D and Columbus view: the map's projection (1 for Web Mercator else 0, semi-major axis m) and the drawn box in map
+// coordinates (height, easting, northing; easting unwrapped past the map's edge for a box across the antimeridian).
+uniform vec2 u_mapProjection;
+uniform vec3 u_mapBoxMinimum;
+uniform vec3 u_mapBoxMaximum;
+
+// On the map (2D, Columbus view) the world is Cesium's map coordinates and the box is an axis-aligned box of them;
+// in 3D it is the ellipsoidal shell. (Morphs do not draw the volume.)
+bool onMap() {
+    return czm_sceneMode != czm_sceneMode3D;
+}
+
+// Map coordinates -> (longitude, latitude, height): the projection's inverse.
+vec3 mapGeodetic(vec3 p) {
+    float a = u_mapProjection.y;
+    float latitude = u_mapProjection.x > 0.5 ? 2.0 * atan(exp(p.z / a)) - 0.5 * czm_pi : p.z / a;
+    return vec3(p.y / a, latitude, p.x);
+}
+
+vec3 worldGeodetic(vec3 p) {
+    return onMap() ? mapGeodetic(p) : shellGeodetic(p);
+}
+
+// The ray's stretch (t >= 0) inside the box from `minimum` to `maximum` (slabs); false when it misses.
+bool boxInterval(vec3 origin, vec3 direction, vec3 minimum, vec3 maximum, out vec2 interval) {
+    vec3 inverse = 1.0 / direction;
+    vec3 t0 = (minimum - origin) * inverse;
+    vec3 t1 = (maximum - origin) * inverse;
+    vec3 near = min(t0, t1);
+    vec3 far = max(t0, t1);
+    float enter = max(max(near.x, near.y), max(near.z, 0.0));
+    float exit = min(min(far.x, far.y), far.z);
+    interval = vec2(enter, exit);
+    return exit > enter;
+}
+
+// The ray's stretch inside the map box, cut to the map (eastings within half the map's width): a box past the
+// map's edge (across the antimeridian) is drawn as its copy a map's width over, on the other edge, where those
+// longitudes lie. In 2D, Cesium draws the edge region once from each side; each sees its part.
+bool mapInterval(vec3 origin, vec3 direction, out vec2 interval) {
+    float halfWidth = czm_pi * u_mapProjection.y;
+    bool hit = false;
+    interval = vec2(1.0e30, -1.0e30);
+    for (int copy = -1; copy <= 1; copy++) {
+        vec3 shift = vec3(0.0, 2.0 * halfWidth * float(copy), 0.0);
+        vec3 minimum = u_mapBoxMinimum + shift;
+        vec3 maximum = u_mapBoxMaximum + shift;
+        minimum.y = max(minimum.y, -halfWidth);
+        maximum.y = min(maximum.y, halfWidth);
+        vec2 stretch;
+        if (maximum.y > minimum.y && boxInterval(origin, direction, minimum, maximum, stretch) && stretch.x < interval.x) {
+            interval = stretch;
+            hit = true;
+        }
+    }
+    return hit;
+}
 
 #ifdef FUSION_EDGES
 layout(location = 1) out vec4 out_volumeOpacity;
@@ -60,7 +119,7 @@ float heightTableAt(int i) {
 // Texture coordinates of a world point: longitude/latitude from the cell edges, height
 // through the table (data heights are irregular).
 vec3 volumeCoordinates(vec3 positionWC) {
-    vec3 geodetic = shellGeodetic(positionWC);
+    vec3 geodetic = worldGeodetic(positionWC);
     float u = shellLongitudeOffset(geodetic.x, u_data.x, u_data.z) / u_data.z;
     float v = (geodetic.y - u_data.y) / u_data.w;
     float dataHeightM = (geodetic.z - u_heightMap.y) / u_heightMap.x;
@@ -85,9 +144,11 @@ bool isMissing(float value) {
 }
 
 // Distance along the ray to the globe: its depth texture where the globe is in this
-// frustum, and the ellipsoid (drawn height of data height 0) as the fallback.
+// frustum, and the ellipsoid (drawn height of data height 0; on the map, that height's plane) as the fallback.
 float globeDistance(vec3 originWC, vec3 directionWC, vec3 originEC, vec3 directionEC) {
-    float t = shellEllipsoidFirstHit(originWC, directionWC, u_heightMap.y);
+    float t = onMap()
+        ? (directionWC.x < 0.0 ? (u_heightMap.y - originWC.x) / directionWC.x : -1.0)
+        : shellEllipsoidFirstHit(originWC, directionWC, u_heightMap.y);
     if (t < 0.0) t = 1.0e30;
     vec2 screen = (gl_FragCoord.xy - czm_viewport.xy) / czm_viewport.zw;
     float depth = czm_unpackDepth(texture(czm_globeDepthTexture, screen));
@@ -177,8 +238,10 @@ void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
 void main() {
     vec4 nearEC = czm_windowToEyeCoordinates(vec4(gl_FragCoord.xy, 0.0, 1.0));
     nearEC /= nearEC.w;
-    vec3 originEC = czm_orthographicIn3D == 1.0 ? vec3(nearEC.xy, 0.0) : vec3(0.0);
-    vec3 directionEC = czm_orthographicIn3D == 1.0 ? vec3(0.0, 0.0, -1.0) : normalize(nearEC.xyz);
+    // 2D's camera is orthographic, as is a 3D camera with an orthographic frustum: parallel rays, straight down in 2D.
+    bool orthographic = czm_orthographicIn3D == 1.0 || czm_sceneMode == czm_sceneMode2D;
+    vec3 originEC = orthographic ? vec3(nearEC.xy, 0.0) : vec3(0.0);
+    vec3 directionEC = orthographic ? vec3(0.0, 0.0, -1.0) : normalize(nearEC.xyz);
     vec3 originWC = (czm_inverseView * vec4(originEC, 1.0)).xyz;
     vec3 directionWC = normalize(czm_inverseViewRotation * directionEC);
 
@@ -187,7 +250,10 @@ void main() {
     particleT = particleDistance(originEC, directionEC);
 #endif
     vec2 interval;
-    if (!shellInterval(originWC, directionWC, u_box, u_boxHeights, interval)) {
+    bool hit = onMap()
+        ? mapInterval(originWC, directionWC, interval)
+        : shellInterval(originWC, directionWC, u_box, u_boxHeights, interval);
+    if (!hit) {
         finish(vec4(0.0), 0.0);
         return;
     }

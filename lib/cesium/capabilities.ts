@@ -1,8 +1,8 @@
 /**
  * What the page must have: WebGL2 (3D textures, GLSL ES 3.00) and a CesiumJS at least MINIMUM_CESIUM_VERSION,
- * checked once per context (assertCapabilities), and the one scene mode the layers draw in today (SceneModeGate).
+ * checked once per context (assertCapabilities).
  */
-import { DeveloperError, RuntimeError, SceneMode } from "cesium";
+import { DeveloperError, RuntimeError } from "cesium";
 import { privateCesium, Texture3D } from "./renderer";
 import type { Context } from "./types";
 
@@ -53,36 +53,6 @@ export function assertCapabilities(context: Context, who: string): void {
   assertWebGL2(context, who);
   assertSupportedCesium(who);
   checkedContexts.add(context);
-}
-
-const MODE_NAMES: Readonly<Record<number, string>> = {
-  [SceneMode.MORPHING]: "a scene-mode morph",
-  [SceneMode.COLUMBUS_VIEW]: "Columbus view",
-  [SceneMode.SCENE2D]: "2D",
-};
-
-/**
- * The scene-mode policy of every layer, for now (docs/contributing.md): only `SceneMode.SCENE3D` is drawn. In any
- * other mode (2D, Columbus view, a morph) a primitive pushes no command and asks the field for nothing, warns once
- * per instance on the console, and never throws. The 2D/Columbus issue replaces the warning with drawing.
- */
-export class SceneModeGate {
-  private warned = false;
-
-  constructor(private readonly who: string) {}
-
-  /** True in 3D; otherwise false, with one console warning over this gate's life. */
-  draws(mode: SceneMode): boolean {
-    if (mode === SceneMode.SCENE3D) return true;
-    if (!this.warned) {
-      this.warned = true;
-      console.warn(
-        `${this.who}: ${MODE_NAMES[mode] ?? `scene mode ${String(mode)}`} is not drawn yet; this layer draws in 3D ` +
-          "only and shows again when the scene is back in 3D.",
-      );
-    }
-    return false;
-  }
 }
 
 /** True when the page can create a WebGL2 context at all (for pages that want to warn before building a Viewer). */

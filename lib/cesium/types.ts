@@ -48,6 +48,8 @@ export interface FrameState {
   readonly time: Cesium.JulianDate;
   readonly frameNumber: number;
   readonly mode: Cesium.SceneMode;
+  /** The 2D and Columbus view map's projection (GeographicProjection or WebMercatorProjection). */
+  readonly mapProjection: Cesium.MapProjection;
   readonly camera: Cesium.Camera;
   readonly cullingVolume: Cesium.CullingVolume;
   readonly pixelRatio: number;
@@ -106,7 +108,7 @@ export interface DrawCommand {
   primitiveType: Cesium.PrimitiveType;
   count: number | undefined;
   instanceCount: number;
-  boundingVolume: Cesium.BoundingSphere | undefined;
+  boundingVolume: Cesium.BoundingSphere | Cesium.OrientedBoundingBox | undefined;
   modelMatrix: Cesium.Matrix4 | undefined;
   cull: boolean;
   occlude: boolean;
@@ -149,7 +151,8 @@ export interface PassState {
 export interface FusionStep {
   pass: number;
   owner: unknown;
-  boundingVolume: Cesium.BoundingSphere;
+  /** A sphere on the globe, or an axis-aligned box on the 2D / Columbus view map (Cesium bins and culls by either). */
+  boundingVolume: Cesium.BoundingSphere | Cesium.OrientedBoundingBox;
   cull: boolean;
   occlude: boolean;
   executeInClosestFrustum: boolean;

@@ -16,7 +16,8 @@
  * apps with several groups pass their own. GPU resources are freed when the last
  * primitive using it is destroyed and remade if another one starts.
  */
-import { BlendingState, BoundingSphere, Color } from "cesium";
+import { BlendingState, BoundingSphere, Color, OrientedBoundingBox } from "cesium";
+import { unionOfAxisAlignedBoxes } from "../geometry/sceneModeBounds";
 import { createFusionStep, executeDraw } from "../cesium/commands";
 import { copySceneDepth } from "../cesium/gl";
 import {
@@ -57,6 +58,7 @@ export interface FusionResourceCounts {
 }
 
 const defaults = new WeakMap<object, ParticleVolumeFusion>();
+const scratchSphere = new BoundingSphere();
 
 /** The present pass's program (nothing in it varies). */
 function createPresentProgram(context: Context) {
@@ -83,7 +85,9 @@ export class ParticleVolumeFusion {
   }
 
   private readonly target = new FusionFramebuffer();
+  /** The step's bounds: every submitted layer's, a sphere on the globe or an axis-aligned box on the map. */
   private readonly boundingSphere = new BoundingSphere();
+  private readonly boundingBox = new OrientedBoundingBox();
   private readonly step = createFusionStep(this, this.boundingSphere, (context, passState) =>
     this.run(context, passState),
   );
@@ -122,14 +126,17 @@ export class ParticleVolumeFusion {
     if (this.users === 0) this.freeGpu();
   }
 
-  /** Queues a particle layer's draw for this frame; it draws into the shared framebuffer. */
-  submitParticles(frameState: FrameState, draw: DrawCommandType, bounds: BoundingSphere): void {
+  /**
+   * Queues a particle layer's draw for this frame; it draws into the shared framebuffer. `bounds`: a sphere on the
+   * globe, or an axis-aligned box on the 2D / Columbus view map.
+   */
+  submitParticles(frameState: FrameState, draw: DrawCommandType, bounds: BoundingSphere | OrientedBoundingBox): void {
     this.begin(frameState, bounds);
     this.particleDraws.push(draw);
   }
 
   /** Queues a volume's draws for this frame. */
-  submitVolume(frameState: FrameState, volume: FusedVolume, bounds: BoundingSphere): void {
+  submitVolume(frameState: FrameState, volume: FusedVolume, bounds: BoundingSphere | OrientedBoundingBox): void {
     this.begin(frameState, bounds);
     this.volumes.push(volume);
   }
@@ -140,17 +147,31 @@ export class ParticleVolumeFusion {
     return { textures, framebuffers, programs: this.presentPrograms.built ? 1 : 0 };
   }
 
-  private begin(frameState: FrameState, bounds: BoundingSphere): void {
+  private begin(frameState: FrameState, bounds: BoundingSphere | OrientedBoundingBox): void {
     const list = frameState.commandList;
     if (frameState.frameNumber !== this.frameNumber || list.lastIndexOf(this.step as never) < 0) {
       this.frameNumber = frameState.frameNumber;
       this.particleDraws.length = 0;
       this.volumes.length = 0;
-      BoundingSphere.clone(bounds, this.boundingSphere);
+      this.step.boundingVolume =
+        bounds instanceof OrientedBoundingBox
+          ? OrientedBoundingBox.clone(bounds, this.boundingBox)
+          : BoundingSphere.clone(bounds, this.boundingSphere);
       list.push(this.step as never);
       return;
     }
-    BoundingSphere.union(this.boundingSphere, bounds, this.boundingSphere);
+    if (bounds instanceof OrientedBoundingBox && this.step.boundingVolume === this.boundingBox) {
+      unionOfAxisAlignedBoxes(this.boundingBox, bounds, this.boundingBox);
+      return;
+    }
+    // A sphere and a box (layers of one scene drawn in different modes' coordinates cannot meet; kept safe).
+    if (this.step.boundingVolume === this.boundingBox) {
+      BoundingSphere.fromOrientedBoundingBox(this.boundingBox, this.boundingSphere);
+      this.step.boundingVolume = this.boundingSphere;
+    }
+    const sphere =
+      bounds instanceof OrientedBoundingBox ? BoundingSphere.fromOrientedBoundingBox(bounds, scratchSphere) : bounds;
+    BoundingSphere.union(this.boundingSphere, sphere, this.boundingSphere);
   }
 
   private run(context: Context, passState: PassState): void {

@@ -8,8 +8,17 @@ import {
   IndexDatatype,
   PixelDatatype,
   PixelFormat,
+  OrientedBoundingBox,
   PrimitiveType,
+  type MapProjection,
+  type SceneMode,
 } from "cesium";
+import {
+  boundingVolumeInSceneMode,
+  mapBoxOf,
+  mapProjectionUniform,
+  type ModeBoundingVolume,
+} from "../geometry/sceneModeBounds";
 import {
   Buffer,
   BufferUsage,
@@ -139,6 +148,8 @@ export class DrawParameters {
   readonly heightMap = new Cartesian2(1, 0);
   headSlot = 0;
   readonly speedRangeMps = new Cartesian2(0, 1);
+  /** The scene's map projection: (1 for Web Mercator else 0, semi-major axis m), see sceneModeBounds.ts. */
+  readonly mapProjection = new Cartesian2(0, 6378137);
 }
 
 /**
@@ -158,8 +169,13 @@ export class ParticleDraw {
   private renderState: RenderStateType | undefined;
   private textures: ParticleTextures | undefined;
   private particleCount = 0;
-  /** Bounds of every drawn particle position (the fusion step's culling uses it). */
-  readonly boundingSphere = new BoundingSphere();
+  /** Bounds of every drawn particle position on the globe (ECEF), on the map (2D, Columbus view), and both (morphs). */
+  private readonly globeSphere = new BoundingSphere();
+  private readonly mapBox = new OrientedBoundingBox();
+  private readonly morphSphere = new BoundingSphere();
+  /** Those of the scene mode drawn in (the fusion step culls and bins by it). */
+  boundingVolume: ModeBoundingVolume = this.globeSphere;
+  private projectionSeen: MapProjection | undefined;
   private boundsSeen: VolumeBounds | undefined;
   private readonly heightMapSeen = new Cartesian2(Number.NaN, Number.NaN);
 
@@ -171,7 +187,7 @@ export class ParticleDraw {
       // Run by the fusion step, not binned by Cesium; the pass only names where it belongs.
       pass: Pass.OPAQUE,
       primitiveType: PrimitiveType.TRIANGLES,
-      boundingVolume: this.boundingSphere,
+      boundingVolume: this.globeSphere,
       cull: true,
       uniformMap: {
         u_position: () => t()?.stateRead.position,
@@ -188,6 +204,7 @@ export class ParticleDraw {
         u_headLengthPx: () => p.headLengthPx,
         u_opacity: () => p.opacity,
         u_heightMap: () => p.heightMap,
+        u_mapProjection: () => p.mapProjection,
       },
     });
   }
@@ -226,6 +243,8 @@ export class ParticleDraw {
     smooth: boolean,
     logDepth: boolean,
     bounds: VolumeBounds,
+    mode: SceneMode,
+    projection: MapProjection,
   ): void {
     this.textures = textures;
     const key = this.key;
@@ -265,8 +284,11 @@ export class ParticleDraw {
       depthMask: true,
       blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,
     });
-    this.updateBoundingSphere(bounds);
+    this.updateSpheres(bounds, projection);
+    this.boundingVolume = boundingVolumeInSceneMode(this.globeSphere, this.mapBox, mode, this.morphSphere);
+    mapProjectionUniform(projection, this.params.mapProjection);
     const command = this.command;
+    command.boundingVolume = this.boundingVolume;
     command.primitiveType = heads ? PrimitiveType.POINTS : PrimitiveType.TRIANGLES;
     command.shaderProgram = program;
     command.vertexArray = this.vertexArray;
@@ -274,10 +296,12 @@ export class ParticleDraw {
     command.instanceCount = Math.ceil(count / batchParticles(particleVertices));
   }
 
-  private updateBoundingSphere(bounds: VolumeBounds): void {
+  private updateSpheres(bounds: VolumeBounds, projection: MapProjection): void {
     const map = this.params.heightMap;
-    if (bounds === this.boundsSeen && Cartesian2.equals(map, this.heightMapSeen)) return;
+    const same = bounds === this.boundsSeen && Cartesian2.equals(map, this.heightMapSeen);
+    if (same && projection === this.projectionSeen) return;
     this.boundsSeen = bounds;
+    this.projectionSeen = projection;
     Cartesian2.clone(map, this.heightMapSeen);
     const points: Cartesian3[] = [];
     for (const lon of [bounds.west, (bounds.west + bounds.east) / 2, bounds.east]) {
@@ -287,7 +311,13 @@ export class ParticleDraw {
         }
       }
     }
-    BoundingSphere.fromPoints(points, this.boundingSphere);
+    BoundingSphere.fromPoints(points, this.globeSphere);
+    const drawn = {
+      ...bounds,
+      minimumHeightM: bounds.minimumHeightM * map.x + map.y,
+      maximumHeightM: bounds.maximumHeightM * map.x + map.y,
+    };
+    mapBoxOf(drawn, projection, this.mapBox);
   }
 
   /** Forgets the textures before they are destroyed. */

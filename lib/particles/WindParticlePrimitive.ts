@@ -1,5 +1,5 @@
 import { DeveloperError, RuntimeError } from "cesium";
-import { assertCapabilities, SceneModeGate } from "../cesium/capabilities";
+import { assertCapabilities } from "../cesium/capabilities";
 import { createOncePerFrameCommand } from "../cesium/commands";
 import { isContextLost, readFloatTexture } from "../cesium/gl";
 import type { Context, FrameState } from "../cesium/types";
@@ -74,7 +74,6 @@ export class WindParticlePrimitive {
   private readonly requestNextFrame = (): boolean => this.wantsFrames && this.opts.requestRenderWhileAnimating;
   private readonly explicitFusion: ParticleVolumeFusion | undefined;
   private fusion: ParticleVolumeFusion | undefined;
-  private readonly sceneMode = new SceneModeGate(WHO);
   private destroyed = false;
 
   /**
@@ -135,8 +134,8 @@ export class WindParticlePrimitive {
 
   /**
    * Called by Cesium each frame. Advances the simulation once per frame, in render passes only (not in pick
-   * passes), and not at all while `show` is false or outside 3D (one console warning; the step restarts from rest
-   * back in 3D); then queues the draw. Never throws for a run-time condition (a lost context goes to
+   * passes), and not at all while `show` is false; then queues the draw, in every scene mode (3D, 2D, Columbus view
+   * and the morphs between them: docs/scene-modes.md). Never throws for a run-time condition (a lost context goes to
    * `field.errorEvent`).
    * @throws DeveloperError after {@link destroy} and on the first frame of a context without WebGL2; RuntimeError
    * there without float render targets (EXT_color_buffer_float).
@@ -145,10 +144,6 @@ export class WindParticlePrimitive {
     this.checkNotDestroyed("update");
     const fs = frameState;
     if (!this.opts.show || !fs.passes.render) return;
-    if (!this.sceneMode.draws(fs.mode)) {
-      this.clock.restart();
-      return;
-    }
     const context = fs.context;
     if (isContextLost(context)) {
       this.field.reportContextLost(WHO);
@@ -274,8 +269,10 @@ export class WindParticlePrimitive {
       opts.smoothTrails,
       fs.useLogDepth,
       this.wind.u!.bounds,
+      fs.mode,
+      fs.mapProjection,
     );
-    this.fusion!.submitParticles(fs, this.draw.command, this.draw.boundingSphere);
+    this.fusion!.submitParticles(fs, this.draw.command, this.draw.boundingVolume);
   }
 
   /**

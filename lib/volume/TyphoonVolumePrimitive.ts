@@ -1,12 +1,23 @@
-import { BoundingSphere, DeveloperError, Intersect, JulianDate, type Camera, type Cartesian2 } from "cesium";
-import { assertCapabilities, SceneModeGate } from "../cesium/capabilities";
+import {
+  BoundingSphere,
+  DeveloperError,
+  Intersect,
+  JulianDate,
+  SceneMode,
+  type Camera,
+  type Cartesian2,
+  type MapProjection,
+  type OrientedBoundingBox,
+} from "cesium";
+import { assertCapabilities } from "../cesium/capabilities";
 import { isContextLost } from "../cesium/gl";
 import type { FrameState } from "../cesium/types";
 import { TyphoonField } from "../field/TyphoonField";
 import { checkOptionIn, resolveIn } from "../options/optionTable";
 import { drawVolumeLegend, type VolumeLegendOptions } from "./legend";
 import { buildTransferFunction } from "./transferFunction";
-import { updateBoundingSphere } from "./volumeBounds";
+import { mapRayGeometry } from "./mapGeometry";
+import { MapBounds, updateBoundingSphere } from "./volumeBounds";
 import {
   TRANSFER_FUNCTION_SIZE,
   type ClipBounds,
@@ -59,7 +70,12 @@ export class TyphoonVolumePrimitive {
   private readonly boundingSphere = new BoundingSphere();
   private readonly renderer: VolumeRenderer;
   private readonly boundsKey = new Float64Array(6).fill(NaN);
-  private readonly sceneMode = new SceneModeGate(VOLUME_WHO);
+  /** 2D and Columbus view: the box on the map drawn (continuous across the antimeridian) and culled by. */
+  private readonly mapBounds = new MapBounds();
+  /** Whether the last render frame was in 3D, and the map's projection when it was not (pick() follows the mode). */
+  private drawnIn3D = false;
+  private lastProjection: MapProjection | undefined;
+  private lastModeDrawn: SceneMode = SceneMode.SCENE3D;
   private layoutReady = false;
   private lastCamera: Camera | undefined;
   private readonly lastTime = new JulianDate();
@@ -255,13 +271,18 @@ export class TyphoonVolumePrimitive {
   /**
    * The point under `windowPosition` (CSS pixels from the top left) where the volume's accumulated opacity reaches
    * `pickOpacity`, from the field's CPU tiles at the last drawn time: `{ longitude, latitude, height (data metres),
-   * value }`, or undefined for a miss, before the first frame, or where the tiles are not on the CPU
-   * (TyphoonField.prepareSample). Performance: one CPU ray march, O(samples · levels).
+   * value }`, or undefined for a miss, before the first frame, during a scene-mode morph, or where the tiles are not
+   * on the CPU (TyphoonField.prepareSample). In every scene mode: in 2D and Columbus view along the map's ray. Performance: one CPU ray march, O(samples · levels).
    */
   pick(windowPosition: Cartesian2): VolumePickResult | undefined {
     this.checkNotDestroyed("pick");
-    if (!this.layoutReady || this.lastCamera === undefined) return undefined;
+    if (!this.layoutReady || this.lastCamera === undefined || this.lastModeDrawn === SceneMode.MORPHING)
+      return undefined;
     const opts = this.opts;
+    const geometry =
+      this.drawnIn3D || this.lastProjection === undefined
+        ? undefined
+        : mapRayGeometry(this.lastProjection, this.layout);
     return pickVolume(
       this.lastCamera,
       windowPosition,
@@ -273,6 +294,7 @@ export class TyphoonVolumePrimitive {
       // the field's at the point reported. Segment midpoints, as the GPU without jitter.
       { ...opts, interpolation: "trilinear", table: this.transferFunctionTable, sampleOffset: 0.5 },
       opts.pickOpacity,
+      geometry,
     );
   }
 
@@ -285,7 +307,14 @@ export class TyphoonVolumePrimitive {
   update(frameState: FrameState): void {
     this.checkNotDestroyed("update");
     const opts = this.opts;
-    if (!opts.show || !frameState.passes.render || !this.sceneMode.draws(frameState.mode)) return;
+    if (!opts.show || !frameState.passes.render) return;
+    const mode = frameState.mode;
+    this.drawnIn3D = mode === SceneMode.SCENE3D;
+    this.lastModeDrawn = mode;
+    this.lastProjection = frameState.mapProjection;
+    // A morph moves every point between the globe and the map (no closed-form inverse for a ray march): the volume
+    // is hidden for it and drawn again in the mode it ends in.
+    if (mode === SceneMode.MORPHING) return;
     assertCapabilities(frameState.context, VOLUME_WHO);
     if (isContextLost(frameState.context)) {
       this.field.reportContextLost(VOLUME_WHO);
@@ -311,8 +340,14 @@ export class TyphoonVolumePrimitive {
     this.lastCamera = frameState.camera;
     JulianDate.clone(frameState.time, this.lastTime);
     if (isEmptyBox(this.layout.box)) return;
-    updateBoundingSphere(this.layout.box, this.boundsKey, this.boundingSphere);
-    if (frameState.cullingVolume.computeVisibility(this.boundingSphere) === Intersect.OUTSIDE) return;
+    let bounds: BoundingSphere | OrientedBoundingBox = this.boundingSphere;
+    if (this.drawnIn3D) {
+      updateBoundingSphere(this.layout.box, this.boundsKey, this.boundingSphere);
+    } else {
+      bounds = this.mapBounds.update(this.layout.box, frameState.mapProjection);
+      this.uniforms.setMap(frameState.mapProjection, this.mapBounds.drawn);
+    }
+    if (frameState.cullingVolume.computeVisibility(bounds) === Intersect.OUTSIDE) return;
     if (this.tableDirty) this.rebuildTable();
     this.renderer.setTable(frameState.context, this.table);
     const u = this.uniforms;
@@ -329,7 +364,7 @@ export class TyphoonVolumePrimitive {
     const fusion = opts.fusion ? this.joinFusion(frameState) : undefined;
     scratchKey.fusion = fusion === undefined ? "off" : opts.edges.enabled ? "fused-edges" : "fused";
     u.fusionLambda = opts.fusionLambda;
-    this.renderer.queue(frameState, scratchKey, opts.edges.enabled, fusion, this.boundingSphere);
+    this.renderer.queue(frameState, scratchKey, opts.edges.enabled, fusion, bounds);
   }
 
   /** The fusion group, joined on the first fused frame (released by destroy). */

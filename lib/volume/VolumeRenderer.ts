@@ -12,7 +12,7 @@
  * over the particles; unfused, they sit in Pass.VOXELS, executeInClosestFrustum,
  * after the globe so its depth texture is valid, as Cesium's voxels do.
  */
-import { BlendingState, BoundingSphere, PrimitiveType } from "cesium";
+import { BlendingState, BoundingSphere, PrimitiveType, type OrientedBoundingBox } from "cesium";
 import {
   clampedSampler,
   createTargetTexture,
@@ -91,13 +91,16 @@ export class VolumeRenderer {
     key: RaymarchShaderKey,
     edges: boolean,
     fusion: ParticleVolumeFusion | undefined,
-    bounds: BoundingSphere,
+    bounds: BoundingSphere | OrientedBoundingBox,
   ): void {
     const context = frameState.context;
     this.blendState ??= renderStateFromCache(BLEND_STATE);
     this.overwriteState ??= renderStateFromCache(OVERWRITE_STATE);
     this.raymarchCommand.shaderProgram = this.raymarchPrograms.get(context, key);
     this.raymarchCommand.vertexArray = context.getViewportQuadVertexArray();
+    // The mode's bounds: the globe's sphere, or the map's box in 2D and Columbus view.
+    this.raymarchCommand.boundingVolume = bounds;
+    this.edgesCommand.boundingVolume = bounds;
     const commands = this.fused.commands;
     commands.length = 0;
     if (!edges) {

@@ -3,7 +3,14 @@
  * and compositing as glsl/volume/raymarch.frag.glsl, in float64. It renders
  * the test images the GPU is compared with, and serves pick().
  */
-import { ellipsoidRoots, geodeticFromCartesian, shellInterval, type Geodetic, type Ray } from "./shellGeometry";
+import {
+  ellipsoidRoots,
+  geodeticFromCartesian,
+  shellInterval,
+  type Geodetic,
+  type Ray,
+  type ShellBox,
+} from "./shellGeometry";
 import { sampleNearest, sampleTrilinear, type VolumeValues } from "./cpuSampling";
 import { lookupTransferFunction } from "./transferFunction";
 import { textureCoordinates, type VolumeLayout } from "./volumeLayout";
@@ -22,6 +29,20 @@ export interface MarchSettings {
   table: Uint8Array;
   /** Offset of the first sample in steps, [0, 1); 0.5 samples segment midpoints (no jitter). */
   sampleOffset: number;
+}
+
+/**
+ * Where a ray meets the drawn box and the ground, and what a point is in longitude, latitude (radians) and drawn
+ * height: the globe's ellipsoidal shell ({@link GLOBE_GEOMETRY}, 3D) or the map's box (`mapRayGeometry`, 2D and
+ * Columbus view, with rays in map coordinates).
+ */
+export interface RayGeometry {
+  /** The first stretch [tEnter, tExit] of the ray inside the drawn box, into `out`; false on a miss. */
+  interval(ray: Ray, box: ShellBox, out: [number, number]): boolean;
+  /** A world point's longitude, latitude and drawn height, into `out`. */
+  geodetic(x: number, y: number, z: number, out: Geodetic): Geodetic;
+  /** The distance along the ray to the ground, where the globe's depth stops it (Infinity for none). */
+  groundDistance(ray: Ray): number;
 }
 
 /** Called at each composited sample: t along the ray, the value, the accumulated opacity after it. False stops. */
@@ -43,8 +64,15 @@ export function globeDistance(ray: Ray): number {
   return t;
 }
 
-function uvwAt(layout: VolumeLayout, ray: Ray, t: number, result: Float64Array): Float64Array {
-  const g = geodeticFromCartesian(
+/** The globe's geometry (3D): the ellipsoidal shell, Bowring's geodetic formula, the ellipsoid as the ground. */
+export const GLOBE_GEOMETRY: RayGeometry = {
+  interval: shellInterval,
+  geodetic: geodeticFromCartesian,
+  groundDistance: globeDistance,
+};
+
+function uvwAt(geometry: RayGeometry, layout: VolumeLayout, ray: Ray, t: number, result: Float64Array): Float64Array {
+  const g = geometry.geodetic(
     ray.origin[0] + t * ray.direction[0],
     ray.origin[1] + t * ray.direction[1],
     ray.origin[2] + t * ray.direction[2],
@@ -68,14 +96,22 @@ export function volumeSource(volume: VolumeValues): ValueSource {
   };
 }
 
-function valueAt(source: ValueSource, layout: VolumeLayout, ray: Ray, t: number, nearest: boolean): number {
-  const uvw = uvwAt(layout, ray, t, scratchUvw);
+function valueAt(
+  geometry: RayGeometry,
+  source: ValueSource,
+  layout: VolumeLayout,
+  ray: Ray,
+  t: number,
+  nearest: boolean,
+): number {
+  const uvw = uvwAt(geometry, layout, ray, t, scratchUvw);
   return source.value(scratchGeodetic.longitude, scratchGeodetic.latitude, scratchGeodetic.heightM, uvw, nearest);
 }
 
 /**
  * Marches one ray front to back (Eq. 2–3 with the corrected α′ᵢ₊₁ = α′ᵢ + (1 − α′ᵢ)αᵢ) and writes premultiplied
- * RGBA into `result`. `ray.direction` must be unit length. Returns the number of samples taken.
+ * RGBA into `result`. `ray.direction` must be unit length; `geometry` (default the globe's) says where the ray
+ * meets the box and the ground. Returns the number of samples taken.
  */
 export function marchRay(
   ray: Ray,
@@ -84,17 +120,18 @@ export function marchRay(
   settings: MarchSettings,
   result: Float64Array,
   visit?: SampleVisitor,
+  geometry: RayGeometry = GLOBE_GEOMETRY,
 ): number {
   result.fill(0);
-  if (!shellInterval(ray, layout.box, scratchInterval)) return 0;
+  if (!geometry.interval(ray, layout.box, scratchInterval)) return 0;
   const tEnter = scratchInterval[0];
-  const tExit = Math.min(scratchInterval[1], globeDistance(ray));
+  const tExit = Math.min(scratchInterval[1], geometry.groundDistance(ray));
   if (!(tExit > tEnter)) return 0;
-  const a = uvwAt(layout, ray, tEnter, scratchUvwB);
+  const a = uvwAt(geometry, layout, ray, tEnter, scratchUvwB);
   const ax = a[0] * layout.size[0];
   const ay = a[1] * layout.size[1];
   const az = a[2] * layout.size[2];
-  const b = uvwAt(layout, ray, tExit, scratchUvwB);
+  const b = uvwAt(geometry, layout, ray, tExit, scratchUvwB);
   const voxels = Math.hypot(b[0] * layout.size[0] - ax, b[1] * layout.size[1] - ay, b[2] * layout.size[2] - az);
   const count = Math.max(1, Math.min(settings.maximumSamples, Math.ceil(voxels / settings.stepVoxels)));
   const dt = (tExit - tEnter) / count;
@@ -111,14 +148,14 @@ export function marchRay(
     const t = tEnter + (i + settings.sampleOffset) * dt;
     let value: number;
     if (settings.interpolation !== "hybrid") {
-      value = valueAt(source, layout, ray, t, nearest);
+      value = valueAt(geometry, source, layout, ray, t, nearest);
     } else {
       if (i % s === 0) {
         // The previous anchor's far end is this sample: carry it, so each anchor costs one trilinear read.
-        anchorV0 = i === 0 ? valueAt(source, layout, ray, t, false) : anchorV1;
+        anchorV0 = i === 0 ? valueAt(geometry, source, layout, ray, t, false) : anchorV1;
         anchorT0 = t;
         anchorT1 = i + s < count ? tEnter + (i + s + settings.sampleOffset) * dt : tExit;
-        anchorV1 = valueAt(source, layout, ray, anchorT1, false);
+        anchorV1 = valueAt(geometry, source, layout, ray, anchorT1, false);
       }
       const span = anchorT1 - anchorT0;
       value = span > 0 ? anchorV0 + ((anchorV1 - anchorV0) * (t - anchorT0)) / span : anchorV0;
@@ -153,6 +190,7 @@ export function renderReferenceImage(
   layout: VolumeLayout,
   volume: VolumeValues,
   settings: MarchSettings,
+  rayGeometry: RayGeometry = GLOBE_GEOMETRY,
 ): Float64Array {
   const image = new Float64Array(width * height * 4);
   const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
@@ -161,7 +199,7 @@ export function renderReferenceImage(
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
       if (!rayAt(x, y, ray)) continue;
-      marchRay(ray, layout, source, settings, pixel);
+      marchRay(ray, layout, source, settings, pixel, undefined, rayGeometry);
       image.set(pixel, 4 * (x + width * y));
     }
   }

@@ -27,7 +27,10 @@ export interface Geodetic {
   heightM: number;
 }
 
-/** A ray in ECEF metres; `direction` need not be unit length (t is in its units). */
+/**
+ * A ray in world metres (ECEF in 3D; the map's height, easting, northing in 2D and Columbus view); `direction` need
+ * not be unit length (t is in its units).
+ */
 export interface Ray {
   origin: [number, number, number];
   direction: [number, number, number];

@@ -1,8 +1,10 @@
 /**
- * The bounding sphere of the drawn box, which Cesium culls the volume's
- * commands with (frustum and horizon) and bins them into frusta by.
+ * The bounding volume of the drawn box, which Cesium culls the volume's
+ * commands with (frustum and horizon) and bins them into frusta by: a sphere
+ * on the globe (3D), boxes on the map (2D, Columbus view).
  */
-import { BoundingSphere, Cartesian3 } from "cesium";
+import { BoundingSphere, Cartesian3, Math as CesiumMath, OrientedBoundingBox, type MapProjection } from "cesium";
+import { continuousMapBoxOf, mapBoxOf, type DrawnBox } from "../geometry/sceneModeBounds";
 import { cartesianFromGeodetic, type ShellBox } from "./shellGeometry";
 
 const BOUND_POINTS = 5;
@@ -45,4 +47,48 @@ export function updateBoundingSphere(box: ShellBox, key: Float64Array, result: B
   BoundingSphere.fromPoints(scratchPoints, result);
   // The surfaces bulge between the grid points (about 9 km over 6° of arc): pad for it.
   result.radius *= 1.02;
+}
+
+/**
+ * The drawn box on the map: `drawn`, its longitudes continuous (the ray march's box, past the map's edge across the
+ * antimeridian), and the box the commands are culled and binned by (within the map, its full width when the drawn
+ * box crosses the edge). Recomputed only when the box or the projection changes.
+ */
+export class MapBounds {
+  readonly drawn = new OrientedBoundingBox();
+  readonly culled = new OrientedBoundingBox();
+  private readonly key = new Float64Array(6).fill(NaN);
+  private projection: MapProjection | undefined;
+  private readonly degrees: { -readonly [K in keyof DrawnBox]: number } = {
+    west: 0,
+    east: 0,
+    south: 0,
+    north: 0,
+    minimumHeightM: 0,
+    maximumHeightM: 0,
+  };
+
+  /** The culling box of `box` (radians and drawn metres) on `projection`'s map. */
+  update(box: ShellBox, projection: MapProjection): OrientedBoundingBox {
+    const k = this.key;
+    const same =
+      k[0] === box.west &&
+      k[1] === box.south &&
+      k[2] === box.east &&
+      k[3] === box.north &&
+      k[4] === box.minimumHeightM &&
+      k[5] === box.maximumHeightM;
+    if (same && projection === this.projection) return this.culled;
+    k.set([box.west, box.south, box.east, box.north, box.minimumHeightM, box.maximumHeightM]);
+    this.projection = projection;
+    const d = this.degrees;
+    d.west = CesiumMath.toDegrees(box.west);
+    d.east = CesiumMath.toDegrees(box.east);
+    d.south = CesiumMath.toDegrees(box.south);
+    d.north = CesiumMath.toDegrees(box.north);
+    d.minimumHeightM = box.minimumHeightM;
+    d.maximumHeightM = box.maximumHeightM;
+    continuousMapBoxOf(d, projection, this.drawn);
+    return mapBoxOf(d, projection, this.culled);
+  }
 }

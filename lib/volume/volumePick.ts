@@ -5,8 +5,8 @@
  */
 import { Math as CesiumMath, type Camera, type Cartesian2, type JulianDate, Ray as CesiumRay } from "cesium";
 import type { TyphoonField } from "../field/TyphoonField";
-import { marchRay, type MarchSettings, type ValueSource } from "./cpuRayCaster";
-import { geodeticFromCartesian, type Geodetic, type Ray } from "./shellGeometry";
+import { GLOBE_GEOMETRY, marchRay, type MarchSettings, type RayGeometry, type ValueSource } from "./cpuRayCaster";
+import type { Geodetic, Ray } from "./shellGeometry";
 import type { VolumeLayout } from "./volumeLayout";
 
 /** What {@link TyphoonVolumePrimitive.pick} returns: degrees, data metres (before exaggeration), the variable's units. */
@@ -23,7 +23,8 @@ const scratchRgba = new Float64Array(4);
 const scratchGeodetic: Geodetic = { longitude: 0, latitude: 0, heightM: 0 };
 
 /**
- * Marches the ray under `windowPosition` (CSS pixels from the top left) and returns the point where the accumulated
+ * Marches the ray under `windowPosition` (CSS pixels from the top left; in the scene mode's world coordinates, so
+ * `geometry` is the globe's in 3D and the map's in 2D and Columbus view) and returns the point where the accumulated
  * opacity reaches `pickOpacity`, or undefined (a miss, or tiles not on the CPU yet: see TyphoonField.prepareSample).
  */
 export function pickVolume(
@@ -35,6 +36,7 @@ export function pickVolume(
   layout: VolumeLayout,
   settings: MarchSettings,
   pickOpacity: number,
+  geometry: RayGeometry = GLOBE_GEOMETRY,
 ): VolumePickResult | undefined {
   const cesiumRay = camera.getPickRay(windowPosition, scratchCesiumRay);
   if (cesiumRay === undefined) return undefined;
@@ -56,16 +58,24 @@ export function pickVolume(
   };
   let hitT = -1;
   let hitValue = NaN;
-  marchRay(scratchRay, layout, source, settings, scratchRgba, (t, value, alpha) => {
-    if (alpha < pickOpacity) return true;
-    hitT = t;
-    hitValue = value;
-    return false;
-  });
+  marchRay(
+    scratchRay,
+    layout,
+    source,
+    settings,
+    scratchRgba,
+    (t, value, alpha) => {
+      if (alpha < pickOpacity) return true;
+      hitT = t;
+      hitValue = value;
+      return false;
+    },
+    geometry,
+  );
   if (hitT < 0) return undefined;
   const [ox, oy, oz] = scratchRay.origin;
   const [dx, dy, dz] = scratchRay.direction;
-  const g = geodeticFromCartesian(ox + hitT * dx, oy + hitT * dy, oz + hitT * dz, scratchGeodetic);
+  const g = geometry.geodetic(ox + hitT * dx, oy + hitT * dy, oz + hitT * dz, scratchGeodetic);
   return {
     longitude: CesiumMath.toDegrees(g.longitude),
     latitude: CesiumMath.toDegrees(g.latitude),

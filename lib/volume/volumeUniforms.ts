@@ -4,7 +4,8 @@
  * uniform maps Cesium reads them through. The option uniforms are read from the
  * primitive's one resolved options object.
  */
-import { Cartesian2, Cartesian3, Cartesian4 } from "cesium";
+import { Cartesian2, Cartesian3, Cartesian4, Matrix3, type MapProjection, type OrientedBoundingBox } from "cesium";
+import { mapProjectionUniform } from "../geometry/sceneModeBounds";
 import type { Texture, Texture3D } from "../cesium/types";
 import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import { parseColor } from "./transferFunction";
@@ -28,6 +29,11 @@ export class VolumeUniforms {
   readonly march = new Cartesian4();
   maximumSamples = 1;
   readonly silhouette = new Cartesian2();
+  /** 2D and Columbus view: the map projection (see sceneModeBounds.ts) and the drawn box in map coordinates. */
+  readonly mapProjection = new Cartesian2(0, 6378137);
+  readonly mapBoxMinimum = new Cartesian3();
+  readonly mapBoxMaximum = new Cartesian3();
+  private readonly mapBoxHalf = new Cartesian3();
   readonly edge = new Cartesian2();
   readonly edgeColor = new Cartesian3();
   /** The fusion group the volume drew through this frame, and its part in it. */
@@ -65,6 +71,9 @@ export class VolumeUniforms {
     u_march: () => this.march,
     u_maximumSamples: () => this.maximumSamples,
     u_silhouette: () => this.silhouette,
+    u_mapProjection: () => this.mapProjection,
+    u_mapBoxMinimum: () => this.mapBoxMinimum,
+    u_mapBoxMaximum: () => this.mapBoxMaximum,
     ...this.fusionMap,
   };
 
@@ -94,6 +103,14 @@ export class VolumeUniforms {
       Cartesian4.fromElements(table[4 * i], table[4 * i + 1], table[4 * i + 2], table[4 * i + 3], this.heightTable[i]);
     }
     Cartesian3.fromElements(layout.size[0], layout.size[1], layout.size[2], this.volumeSize);
+  }
+
+  /** Copies the map's projection and the drawn box on it (an axis-aligned box) into the uniforms. No allocation. */
+  setMap(projection: MapProjection, box: OrientedBoundingBox): void {
+    mapProjectionUniform(projection, this.mapProjection);
+    Matrix3.getScale(box.halfAxes, this.mapBoxHalf);
+    Cartesian3.subtract(box.center, this.mapBoxHalf, this.mapBoxMinimum);
+    Cartesian3.add(box.center, this.mapBoxHalf, this.mapBoxMaximum);
   }
 
   /** Copies the march, transfer-function range, silhouette and edge settings from the resolved options. */

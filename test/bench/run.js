@@ -17,6 +17,7 @@ const BENCHES = [
   ["scale/run.js"],
   ["baseline-volume/run.js", ...quick],
   ["baseline-particles/run.js", ...quick],
+  ["scene-modes/run.js", ...quick],
   ["stability-pictures/run.js"],
 ];
 const started = performance.now();

@@ -103,10 +103,17 @@ export const SLAB_MANIFEST_URL = "/.tmp/render-fusion/slab/manifest.json";
  * front of it. Written anew each call.
  */
 export async function writeSlabTiles() {
-  const outDir = path.join(SLAB_WORK, "slab");
-  rmSync(outDir, { recursive: true, force: true });
   mkdirSync(SLAB_WORK, { recursive: true });
-  const longitude = { start: 120, step: 0.5, count: 21 };
+  await writeUniformWindTiles(path.join(SLAB_WORK, "slab"), { start: 120, step: 0.5, count: 21 });
+}
+
+/**
+ * A uniform wind (u 20 m/s, v 0, speed 20) on 0.5° cells from 15° N (21 rows) over `longitude`, six levels from 0
+ * to 10 km, two times 6 h apart, written anew into `outDir`.
+ * @param {string} outDir @param {{ start: number, step: number, count: number }} longitude
+ */
+export async function writeUniformWindTiles(outDir, longitude) {
+  rmSync(outDir, { recursive: true, force: true });
   const latitude = { start: 15, step: 0.5, count: 21 };
   const heights = [0, 2000, 4000, 6000, 8000, 10000];
   const cells = longitude.count * latitude.count * heights.length;

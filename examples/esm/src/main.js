@@ -16,7 +16,7 @@ async function start() {
     showMessage(WEBGL2_REQUIRED_MESSAGE);
     return;
   }
-  const viewer = createOfflineViewer("viewer");
+  const viewer = createOfflineViewer("viewer", { sceneModePicker: true });
   setView(viewer, { longitude: 114, latitude: 12.5, height: 1600000, pitch: -50 });
   const manifestUrl = new URLSearchParams(location.search).get("manifest") ?? "tiles/manifest.json";
   const { field } = await addTyphoon(viewer, manifestUrl);

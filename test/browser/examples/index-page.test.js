@@ -157,6 +157,43 @@ test("examples/index.html shows the fused demo offline: globe, volume and partic
   expect(readout).toMatch(
     /^\d+\.\d\d° E \d+\.\d\d° N, \d+ m: wind \d+\.\d m s⁻¹ from \d+° \([NESW]+\), 2017-08-23T00:00:00Z$/,
   );
+
+  // Cesium's scene-mode picker is there, and in 2D and Columbus view both layers still draw (docs/scene-modes.md).
+  expect(await page.$(".cesium-sceneModePicker-wrapper")).not.toBeNull();
+  const drawnIn = await page.evaluate(async () => {
+    const { viewer, volume, particles } = window;
+    const frames = () =>
+      new Promise((resolve) => {
+        let left = 3;
+        const done = viewer.scene.postRender.addEventListener(() => {
+          if (--left > 0) return;
+          done();
+          resolve(undefined);
+        });
+        viewer.scene.requestRender();
+      });
+    const grab = async (show) => {
+      volume.show = show;
+      particles.show = show;
+      await frames();
+      return viewer.scene.canvas.toDataURL("image/png");
+    };
+    const drawn = {};
+    for (const [mode, morph] of [
+      ["2D", () => viewer.scene.morphTo2D(0)],
+      ["columbus", () => viewer.scene.morphToColumbusView(0)],
+      ["3D", () => viewer.scene.morphTo3D(0)],
+    ]) {
+      morph();
+      viewer.camera.setView({ destination: Cesium.Cartesian3.fromDegrees(114, 21, 2.5e6) });
+      const without = await grab(false);
+      let withLayers = await grab(true);
+      for (let tries = 0; tries < 100 && withLayers === without; tries++) withLayers = await grab(true);
+      drawn[mode] = withLayers !== without;
+    }
+    return drawn;
+  });
+  expect(drawnIn).toEqual({ "2D": true, columbus: true, "3D": true });
   expect(problems).toEqual([]);
   await page.close();
 });

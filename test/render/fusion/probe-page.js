@@ -7,7 +7,7 @@
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { countGlObjects } from "/test/support/page/gl-objects.js";
-import { canvasPixels, readableOptions, testViewer, wait } from "/test/support/page/viewer.js";
+import { canvasPixels, readableOptions, sceneModeOptions, testViewer, wait } from "/test/support/page/viewer.js";
 
 const EXAGGERATION = 30;
 const CENTER = [125, 20];
@@ -20,9 +20,15 @@ const WHITE_RAMP = [
   { speedMps: 100, color: "#ffffff" },
 ];
 
-/** The point at `drawnHeightM` above the ellipsoid on the camera ray through window pixel (x, y). */
+/** The point at `drawnHeightM` above the ellipsoid (or the map) on the camera ray through window pixel (x, y). */
 function pointOnRay(scene, x, y, drawnHeightM) {
   const ray = scene.camera.getPickRay(new Cesium.Cartesian2(x, y));
+  if (scene.mode !== Cesium.SceneMode.SCENE3D) {
+    // The ray is in map coordinates (height, easting, northing): where its height is drawnHeightM.
+    const point = Cesium.Ray.getPoint(ray, (drawnHeightM - ray.origin.x) / ray.direction.x);
+    const c = scene.mapProjection.unproject(new Cesium.Cartesian3(point.y, point.z, point.x));
+    return [Cesium.Math.toDegrees(c.longitude), Cesium.Math.toDegrees(c.latitude)];
+  }
   const heightAt = (t) => Cesium.Cartographic.fromCartesian(Cesium.Ray.getPoint(ray, t)).height;
   let near = 0;
   let far = 2 * Cesium.Cartesian3.magnitude(scene.camera.positionWC);
@@ -43,7 +49,10 @@ function windowOf(scene, lon, lat, dataHeightM) {
 
 /** A viewer over a plain grey globe (no imagery, atmosphere or fog), so that colours are exact. */
 function makeViewer(spec) {
-  const viewer = testViewer(spec.width, spec.height, readableOptions(spec.msaaSamples ?? 1));
+  const viewer = testViewer(spec.width, spec.height, {
+    ...readableOptions(spec.msaaSamples ?? 1),
+    ...sceneModeOptions(spec),
+  });
   const scene = viewer.scene;
   const errors = [];
   scene.renderError.addEventListener((_s, error) => errors.push(String(error?.stack ?? error)));

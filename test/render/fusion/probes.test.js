@@ -1,7 +1,7 @@
 // Fusion probes (paper section 3.3): white particles in front of, inside and behind a uniform red slab of
 // volume, beside it, and a yellow polyline entity inside it, in one and in several frusta, log depth on and
-// off, and with MSAA. Each expected colour comes from another render of the same scene (see probe-page.js):
-// red has no green, so a pixel's green is 255 · (1 − α) of the volume in front of a white particle, and the
+// off, with MSAA, and in Columbus view and 2D. Each expected colour comes from another render of the same scene
+// (see probe-page.js): red has no green, so a pixel's green is 255 · (1 − α) of the volume in front of a white particle, and the
 // globe's green times (1 − α) in a render of the volume alone over the bare globe gives that α.
 import { openHarness } from "../../support/harness.js";
 import { SLAB_MANIFEST_URL, writeSlabTiles } from "../../support/tiles.js";
@@ -47,6 +47,17 @@ const CONFIGURATIONS = [
     frustums: "several",
   },
   { name: "log depth on, MSAA ×4", logarithmicDepthBuffer: true, cameraHeightM: 2.5e6, msaaSamples: 4, frustums: 1 },
+  // On the map: the slab is a box of map coordinates, the same probes (docs/scene-modes.md).
+  {
+    name: "Columbus view, log depth on",
+    sceneMode: "columbus",
+    logarithmicDepthBuffer: true,
+    cameraHeightM: 2.5e6,
+    frustums: 1,
+  },
+  // 2D splits the depth into frusta 1,750 km deep (Scene.nearToFarDistance2D) that the globe's coarse tiles span:
+  // here the slab and the particle behind it fall into different frusta.
+  { name: "2D", sceneMode: "2D", cameraHeightM: 2.5e6, frustums: "several", lambdaAcrossFrusta: false },
 ];
 
 describe.each(CONFIGURATIONS)("$name", (configuration) => {
@@ -95,9 +106,15 @@ describe.each(CONFIGURATIONS)("$name", (configuration) => {
 
   test("λ = 1 shows the particle behind the volume whole; fusion off draws every particle over the volume", () => {
     const { lambda1, unfused, fused } = result.variants;
-    expect(green(lambda1.behind)).toBeGreaterThanOrEqual(250);
-    expect(green(lambda1.inside)).toBeGreaterThanOrEqual(250);
     expect(green(fused.behind)).toBeLessThan(200);
+    expect(green(lambda1.inside)).toBeGreaterThanOrEqual(250);
+    // λ acts within a frustum: a particle drawn in a farther frustum than the volume in front of it is composited
+    // there, and the nearer frustum's volume then blends over it as over the scene (docs/fusion.md).
+    if (configuration.lambdaAcrossFrusta === false) {
+      expect(green(lambda1.behind)).toBeLessThan(200);
+      return;
+    }
+    expect(green(lambda1.behind)).toBeGreaterThanOrEqual(250);
     // Unfused, Cesium draws the volume once, in the nearest frustum, after the farther frusta drew their
     // particles: the plain overlay (particles over the volume) holds in one frustum only.
     if (configuration.frustums !== 1) return;

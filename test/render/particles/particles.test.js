@@ -1,5 +1,6 @@
 // Golden images of WindParticlePrimitive over the sample typhoon (fixed seed, time and frames), from above and
-// obliquely, with straight and Bézier-smoothed trails; plus log depth off and MSAA against the same goldens.
+// obliquely, with straight and Bézier-smoothed trails, in 2D (Geographic and Web Mercator) and Columbus view; plus
+// log depth off and MSAA against the same goldens.
 import { readFileSync, rmSync } from "node:fs";
 import { PNG } from "pngjs";
 import path from "node:path";
@@ -62,4 +63,13 @@ test("Bézier smoothing changes the trails: the smoothed and straight top-view g
   const read = (name) => PNG.sync.read(readFileSync(path.join(cases.find((c) => c.name === name).dir, "expected.png")));
   const result = diffImages(read("typhoon-top-smooth"), read("typhoon-top"), DEFAULT_TOLERANCE);
   expect(result.ok).toBe(false);
+});
+
+test("the map projection shows: the Web Mercator and Geographic 2D goldens differ, and 2D differs from 3D", () => {
+  // Particles drawn through the wrong projection (or the globe's positions in 2D) would match the other golden.
+  const read = (name) => PNG.sync.read(readFileSync(path.join(cases.find((c) => c.name === name).dir, "expected.png")));
+  const projections = diffImages(read("typhoon-2d-mercator"), read("typhoon-2d"), DEFAULT_TOLERANCE);
+  console.log(`2D Web Mercator vs Geographic: ${projections.message}`);
+  expect(projections.ok).toBe(false);
+  expect(diffImages(read("typhoon-2d"), read("typhoon-top"), DEFAULT_TOLERANCE).ok).toBe(false);
 });

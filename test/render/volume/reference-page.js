@@ -4,7 +4,7 @@
 // function and compositing) and returns per-mode error statistics.
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
-import { bareViewer, readCanvas, waitForVolume } from "/test/support/page/viewer.js";
+import { bareViewer, readCanvas, sceneModeOptions, waitForVolume } from "/test/support/page/viewer.js";
 import { layoutOf, pixelRays } from "/test/support/page/cpu-twin.js";
 
 /** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
@@ -26,7 +26,7 @@ function compare(gpu, cpu) {
 }
 
 export async function runReference(spec) {
-  const viewer = bareViewer(spec.width, spec.height);
+  const viewer = bareViewer(spec.width, spec.height, sceneModeOptions(spec));
   viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(spec.time);
   setView(viewer, spec.camera);
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
@@ -39,6 +39,9 @@ export async function runReference(spec) {
   const layout = layoutOf(viewer, field, volume, textures);
   const scene = viewer.scene;
   const rayAt = pixelRays(viewer.camera);
+  // 2D and Columbus view: the rays are in map coordinates, and the twin marches the map's box.
+  const onMap = (spec.sceneMode ?? "3D") !== "3D";
+  const geometryOf = (l) => (onMap ? CesiumTyphoon.mapRayGeometry(scene.mapProjection, l) : undefined);
   const controlLayout = spec.controlClip ? layoutOf(viewer, field, volume, textures, spec.controlClip) : layout;
   const results = {};
   const images = {};
@@ -70,6 +73,7 @@ export async function runReference(spec) {
       layout,
       { values0, values1, weight, size },
       settings,
+      geometryOf(layout),
     );
     // A control that must fail the tolerance: the same mode at the wrong time (the earlier step alone), or, for a
     // case with spec.controlClip, the right time with the box clipped elsewhere.
@@ -80,6 +84,7 @@ export async function runReference(spec) {
       controlLayout,
       { values0, values1, weight: spec.controlClip ? weight : 0, size },
       settings,
+      geometryOf(controlLayout),
     );
     results[mode] = { ...compare(gpu, cpu), control: compare(gpu, control), frameMs };
     if (spec.returnImages)

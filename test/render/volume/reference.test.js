@@ -1,6 +1,6 @@
 // The GPU ray caster against the CPU reference (lib/volume/cpuRayCaster.ts,
 // float64, same geometry, transfer function and compositing) for the same
-// camera, in every interpolation mode, between two time steps (weight 1/3).
+// camera, in every interpolation mode, between two time steps (weight 1/3), in 3D and on the 2D / Columbus view map.
 import { openHarness } from "../../support/harness.js";
 import { makeSampleTiles } from "../../support/tiles.js";
 
@@ -77,7 +77,34 @@ describe.each([
     // The storm is not in this domain (its wind is nearly uniform): the control moves the clip by 6° instead.
     { east: -178 },
   ],
-])("GPU matches the CPU reference: %s", (_name, tiles, camera, extra, controlClip) => {
+  // On the map: the same march through a box of map coordinates, the twin marching the same box.
+  [
+    "Columbus view, oblique",
+    "sample",
+    { longitude: 117.5, latitude: 5, height: 2.2e6, heading: 0, pitch: -40 },
+    {},
+    undefined,
+    { sceneMode: "columbus" },
+  ],
+  [
+    "2D on a Web Mercator map, with a section",
+    "sample",
+    { longitude: 117.5, latitude: 20, height: 3.5e6 },
+    { clip: { west: 110, north: 26, maximumHeightM: 9000 } },
+    undefined,
+    { sceneMode: "2D", mapProjection: "web-mercator" },
+  ],
+  // Columbus view's map ends at ±180°: a box across it is drawn in two parts, one at each edge. Here the part past
+  // 180°, at the map's west edge, clipped at 172° W (the control clips at 178° W).
+  [
+    "Columbus view at the map's west edge, a box across the antimeridian clipped at 172° W",
+    "antimeridian",
+    { longitude: -176, latitude: -2, height: 2.5e6, heading: 0, pitch: -45 },
+    { ...UNIFORM_OPACITY, clip: { east: -172 } },
+    { east: -178 },
+    { sceneMode: "columbus" },
+  ],
+])("GPU matches the CPU reference: %s", (_name, tiles, camera, extra, controlClip, mode) => {
   let result;
   beforeAll(async () => {
     result = await run({
@@ -89,6 +116,7 @@ describe.each([
       modes: MODES,
       volume: { ...VOLUME, ...extra },
       controlClip,
+      ...mode,
     });
   });
 

@@ -8,6 +8,7 @@ import {
   readableOptions,
   renderUntilFieldLoaded,
   renderUntilGlobeLoaded,
+  sceneModeOptions,
   testViewer,
 } from "/test/support/page/viewer.js";
 
@@ -53,11 +54,15 @@ async function renderGlobeAlone(viewer) {
  *   width: number, height: number,
  *   camera: { longitude: number, latitude: number, height: number, heading?: number, pitch?: number, roll?: number },
  *   time: string, frames?: number, msaaSamples?: number, logarithmicDepthBuffer?: boolean,
+ *   sceneMode?: "3D" | "2D" | "columbus", mapProjection?: "geographic" | "web-mercator",
  *   setup?: string, options?: Record<string, unknown>
  * }} spec
  */
 async function runScene(spec) {
-  const viewer = testViewer(spec.width, spec.height, readableOptions(spec.msaaSamples ?? 1));
+  const viewer = testViewer(spec.width, spec.height, {
+    ...readableOptions(spec.msaaSamples ?? 1),
+    ...sceneModeOptions(spec),
+  });
   window.viewer = viewer;
   viewer.scene.renderError.addEventListener((_scene, error) => {
     webglErrors.push(`render error: ${error?.stack ?? error}`);

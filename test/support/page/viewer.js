@@ -32,6 +32,27 @@ export function readableOptions(msaaSamples = 1) {
   return { msaaSamples, contextOptions: { webgl: { preserveDrawingBuffer: true } } };
 }
 
+const SCENE_MODES = { "3D": "SCENE3D", "2D": "SCENE2D", columbus: "COLUMBUS_VIEW" };
+
+/**
+ * The Viewer options of a case's `sceneMode` ("3D", the default, "2D" or "columbus") and `mapProjection`
+ * ("geographic", Cesium's default, or "web-mercator").
+ * @param {{ sceneMode?: string, mapProjection?: string }} spec
+ */
+export function sceneModeOptions(spec) {
+  const mode = SCENE_MODES[spec.sceneMode ?? "3D"];
+  if (mode === undefined) throw new Error(`sceneMode must be one of ${Object.keys(SCENE_MODES)}`);
+  const projection = spec.mapProjection ?? "geographic";
+  if (projection !== "geographic" && projection !== "web-mercator") {
+    throw new Error('mapProjection must be "geographic" or "web-mercator"');
+  }
+  return {
+    sceneMode: Cesium.SceneMode[mode],
+    mapProjection:
+      projection === "web-mercator" ? new Cesium.WebMercatorProjection() : new Cesium.GeographicProjection(),
+  };
+}
+
 /** Resolves after `ms` milliseconds: lets tile requests, workers and image decodes go on between frames. */
 export function wait(ms) {
   return new Promise((resolve) => setTimeout(resolve, ms));
@@ -39,12 +60,12 @@ export function wait(ms) {
 
 /**
  * A readable viewer that draws only what a test or benchmark adds (no globe, sky, sun, moon, fog or FXAA, a black
- * background). Used where pixels are measured against a reference: the volume's CPU-reference test and the
- * benchmarks.
- * @param {number} width @param {number} height
+ * background). Used where pixels are measured against a reference: the volume's CPU-reference test, the scene-mode
+ * tests and the benchmarks. `overrides` are more Viewer options (a scene mode, a map projection).
+ * @param {number} width @param {number} height @param {Record<string, unknown>} [overrides]
  */
-export function bareViewer(width, height) {
-  const viewer = testViewer(width, height, readableOptions());
+export function bareViewer(width, height, overrides = {}) {
+  const viewer = testViewer(width, height, { ...readableOptions(), ...overrides });
   const scene = viewer.scene;
   scene.globe.show = false;
   scene.skyBox.show = false;

@@ -41,12 +41,16 @@ describe("metresPerPixelOf never hands the level choice NaN", () => {
     expect(metresPerPixelOf({ context, camera: camera({ fovy: Math.PI / 2 }, 10100) }, 100)).toBeCloseTo(400);
   });
 
+  test("2D's off-centre orthographic frustum gives its width over the canvas's", () => {
+    expect(metresPerPixelOf({ context, camera: camera({ left: -5e5, right: 5e5 }, NaN) }, 100)).toBeCloseTo(1e4);
+  });
+
   test.each([
     ["a NaN height (a 2D or morphing camera)", { fovy: 1 }, NaN],
     ["a NaN field of view", { fovy: NaN }, 1000],
     ["an orthographic width of NaN", { width: NaN }, 1000],
     ["an orthographic width of 0", { width: 0 }, 1000],
-    ["an off-centre frustum (2D) with neither", { left: -1, right: 1 }, 1000],
+    ["an off-centre frustum (2D) with no extent", { left: NaN, right: 1 }, 1000],
   ])("%s: undefined, so the finest level that fits is used", (_name, frustum, height) => {
     expect(metresPerPixelOf({ context, camera: camera(frustum, height) }, 100)).toBeUndefined();
   });

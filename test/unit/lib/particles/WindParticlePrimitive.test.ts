@@ -1,5 +1,6 @@
 // The primitive's contract without a GPU: clear errors for a field without wind, bad options, no WebGL2 and no
-// float render targets; nothing done in pick passes, while hidden or outside 3D; destroy() is final.
+// float render targets; nothing done in pick passes or while hidden; every scene mode takes the 3D path; destroy()
+// is final.
 import { jest } from "@jest/globals";
 import { DeveloperError, JulianDate, RuntimeError, SceneMode } from "cesium";
 import type { FrameState } from "../../../../lib/cesium/types";
@@ -84,28 +85,17 @@ test("destroy() is final and idempotent", async () => {
   expect(() => particles.setOptions({ widthPx: 2 })).toThrow(/was destroyed/);
 });
 
-test("outside 3D (2D, Columbus view, a morph) nothing is pushed or simulated, nothing throws, and it warns once", async () => {
+test("2D, Columbus view and a morph take the 3D path: the context is checked as in 3D, and nothing warns", async () => {
   const field = await fieldWith(["u", "v"]);
-  const particles = new WindParticlePrimitive({ field });
-  const fieldSpy = jest.spyOn(field, "getVolumeTextures");
   const warn = jest.spyOn(console, "warn").mockImplementation(() => undefined);
   try {
-    // A context that would fail every check: outside 3D nothing may reach it.
-    for (const mode of [SceneMode.SCENE2D, SceneMode.COLUMBUS_VIEW, SceneMode.MORPHING, SceneMode.SCENE2D]) {
-      const state = frameState({ webgl2: false }, undefined, mode);
-      expect(() => particles.update(state)).not.toThrow();
-      expect(state.commandList).toEqual([]);
+    for (const mode of [SceneMode.SCENE2D, SceneMode.COLUMBUS_VIEW, SceneMode.MORPHING]) {
+      const particles = new WindParticlePrimitive({ field });
+      // A context without WebGL2 is refused on the first frame in every mode: the mode skips nothing.
+      expect(() => particles.update(frameState({ webgl2: false }, undefined, mode))).toThrow(/needs WebGL2/);
     }
-    expect(fieldSpy).not.toHaveBeenCalled();
-    expect(particles.stepCount).toBe(0);
-    expect(warn).toHaveBeenCalledTimes(1);
-    expect(String(warn.mock.calls[0][0])).toMatch(/WindParticlePrimitive: 2D is not drawn yet.*3D only/);
-    // Another instance warns once too: the warning is per primitive.
-    new WindParticlePrimitive({ field }).update(frameState({ webgl2: false }, undefined, SceneMode.COLUMBUS_VIEW));
-    expect(warn).toHaveBeenCalledTimes(2);
-    expect(String(warn.mock.calls[1][0])).toMatch(/Columbus view/);
+    expect(warn).not.toHaveBeenCalled();
   } finally {
     warn.mockRestore();
-    fieldSpy.mockRestore();
   }
 });

@@ -146,24 +146,23 @@ describe("TyphoonVolumePrimitive.update", () => {
     spy.mockRestore();
   });
 
-  test("outside 3D (2D, Columbus view, a morph) it pushes nothing, asks the field nothing, warns once, never throws", () => {
+  test("2D and Columbus view take the 3D path; a morph pushes nothing, asks the field nothing and never throws", () => {
     const spy = jest.spyOn(field, "getVolumeTextures");
     const warn = jest.spyOn(console, "warn").mockImplementation(() => undefined);
     try {
       const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
-      // A context without WebGL2 would throw in 3D: outside it nothing reaches the capability check.
-      for (const mode of [SceneMode.COLUMBUS_VIEW, SceneMode.SCENE2D, SceneMode.MORPHING, SceneMode.COLUMBUS_VIEW]) {
-        const state = frameState({ mode, webgl2: false });
+      // A context without WebGL2 would throw in 3D: during a morph nothing reaches the capability check.
+      for (let frame = 0; frame < 3; frame++) {
+        const state = frameState({ mode: SceneMode.MORPHING, webgl2: false });
         expect(() => volume.update(state)).not.toThrow();
         expect(state.commandList).toEqual([]);
       }
       expect(spy).not.toHaveBeenCalled();
-      expect(warn).toHaveBeenCalledTimes(1);
-      expect(String(warn.mock.calls[0][0])).toMatch(/TyphoonVolumePrimitive: Columbus view is not drawn yet.*3D only/);
-      // The warning is per instance, and 3D goes on as before.
-      new TyphoonVolumePrimitive({ field, variable: "u" }).update(frameState({ mode: SceneMode.SCENE2D }));
-      expect(warn).toHaveBeenCalledTimes(2);
-      expect(() => volume.update(frameState({ webgl2: false }))).toThrow(WEBGL2_REQUIRED_MESSAGE);
+      // In 2D and Columbus view the frame goes on as in 3D: here the context check refuses the context.
+      for (const mode of [SceneMode.SCENE2D, SceneMode.COLUMBUS_VIEW]) {
+        expect(() => volume.update(frameState({ mode, webgl2: false }))).toThrow(WEBGL2_REQUIRED_MESSAGE);
+      }
+      expect(warn).not.toHaveBeenCalled();
     } finally {
       warn.mockRestore();
       spy.mockRestore();
