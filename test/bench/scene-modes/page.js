@@ -5,10 +5,17 @@
 // the frame with the particles minus the empty frame of the same mode, median of each block's frames.
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
-import { bareViewer } from "/test/support/page/viewer.js";
+import { bareViewer, readCanvas } from "/test/support/page/viewer.js";
 import { createFrameTimer, median } from "/test/bench/shared/frame-timer.js";
 
 const MODES = ["3D", "2D", "columbus"];
+
+/** Pixels the layer drew over the black background: what a mode puts on screen of the same view. */
+function coveredPixels(rgba) {
+  let count = 0;
+  for (let i = 0; i < rgba.length; i += 4) if (rgba[i] + rgba[i + 1] + rgba[i + 2] > 6) count++;
+  return count;
+}
 
 function morphTo(scene, mode) {
   if (mode === "2D") scene.morphTo2D(0);
@@ -43,7 +50,7 @@ export async function runSceneModeCosts(spec) {
   };
   const rows = [];
   for (const config of spec.configs) {
-    const samples = Object.fromEntries(MODES.map((mode) => [mode, { empty: [], full: [] }]));
+    const samples = Object.fromEntries(MODES.map((mode) => [mode, { empty: [], full: [], covered: [] }]));
     const { particleCount } = config;
     const particles = scene.primitives.add(
       config.layer === "volume"
@@ -63,15 +70,17 @@ export async function runSceneModeCosts(spec) {
         }
         render();
         samples[mode].full.push((await timer.median(render, spec.frames)).wallMs);
+        samples[mode].covered.push(coveredPixels(readCanvas(viewer)));
       }
     }
     scene.primitives.remove(particles);
     for (const mode of MODES) {
-      const { empty, full } = samples[mode];
+      const { empty, full, covered } = samples[mode];
       rows.push({
         layer: config.layer,
         mode,
         particleCount,
+        coveredPixels: median(covered),
         emptyMs: median(empty),
         frameMs: median(full),
         costMs: median(full) - median(empty),

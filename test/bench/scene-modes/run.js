@@ -52,9 +52,10 @@ try {
 if (result.glError !== 0) throw new Error(`bench:scene-modes: WebGL error 0x${result.glError.toString(16)}`);
 const rows = result.rows;
 /** The same layer's cost in 3D. @param {any} row */
-const costIn3D = (row) =>
-  rows.find((/** @type {any} */ r) => r.mode === "3D" && r.layer === row.layer && r.particleCount === row.particleCount)
-    .costMs;
+const rowIn3D = (row) =>
+  rows.find(
+    (/** @type {any} */ r) => r.mode === "3D" && r.layer === row.layer && r.particleCount === row.particleCount,
+  );
 const report = {
   date: new Date().toISOString(),
   machine: `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, Node ${process.version}`,
@@ -62,7 +63,11 @@ const report = {
   seconds: (performance.now() - started) / 1000,
   camera: CAMERA,
   resolution: "320×240",
-  rows: rows.map((/** @type {any} */ r) => ({ ...r, ratioTo3D: r.costMs / costIn3D(r) })),
+  rows: rows.map((/** @type {any} */ r) => ({
+    ...r,
+    ratioTo3D: r.costMs / rowIn3D(r).costMs,
+    pixelRatioTo3D: r.coveredPixels / rowIn3D(r).coveredPixels,
+  })),
 };
 mkdirSync(OUT, { recursive: true });
 writeFileSync(path.join(OUT, "scene-modes.json"), `${JSON.stringify(report, null, 1)}\n`);
@@ -89,17 +94,18 @@ await writeMarkdown(path.join(OUT, "scene-modes.md"), [
   `Measured by \`npm run bench:scene-modes\` on ${report.date.slice(0, 10)}: ${report.machine}, timer: ${report.timer}.`,
   `The sample typhoon from straight above (${CAMERA.height / 1000} km over ${CAMERA.longitude}° E, ${CAMERA.latitude}° N) ` +
     "in each mode, 320×240; the particles with trail 8, the volume with its defaults; the modes in interleaved " +
-    "blocks; cost is the median frame with the layer minus the median empty frame of the same mode. Software " +
-    "rendering (SwiftShader): compare the ratios.",
+    "blocks; cost is the median frame with the layer minus the median empty frame of the same mode; pixels drawn " +
+    "are those the layer covers (not black). Software rendering (SwiftShader): compare the ratios.",
   "",
   "![scene modes](scene-modes.svg)",
   "",
-  "| layer | mode | empty frame ms | frame ms | the layer's cost ms | cost / 3D's |",
-  "| --- | --- | --- | --- | --- | --- |",
+  "| layer | mode | empty frame ms | frame ms | the layer's cost ms | cost / 3D's | pixels drawn | pixels / 3D's |",
+  "| --- | --- | --- | --- | --- | --- | --- | --- |",
   ...report.rows.map(
     (/** @type {any} */ r) =>
       `| ${r.layer === "volume" ? "volume (defaults)" : `${r.particleCount} particles`} | ${r.mode} | ` +
-      `${r.emptyMs.toFixed(1)} | ${r.frameMs.toFixed(1)} | ${r.costMs.toFixed(1)} | ${r.ratioTo3D.toFixed(2)} |`,
+      `${r.emptyMs.toFixed(1)} | ${r.frameMs.toFixed(1)} | ${r.costMs.toFixed(1)} | ${r.ratioTo3D.toFixed(2)} | ` +
+      `${r.coveredPixels} | ${r.pixelRatioTo3D.toFixed(2)} |`,
   ),
   "",
 ]);
