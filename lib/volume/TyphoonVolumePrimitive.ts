@@ -76,6 +76,7 @@ export class TyphoonVolumePrimitive {
   private drawnIn3D = false;
   private lastProjection: MapProjection | undefined;
   private lastModeDrawn: SceneMode = SceneMode.SCENE3D;
+  private morphWarned = false;
   private layoutReady = false;
   private lastCamera: Camera | undefined;
   private readonly lastTime = new JulianDate();
@@ -313,8 +314,16 @@ export class TyphoonVolumePrimitive {
     this.lastModeDrawn = mode;
     this.lastProjection = frameState.mapProjection;
     // A morph moves every point between the globe and the map (no closed-form inverse for a ray march): the volume
-    // is hidden for it and drawn again in the mode it ends in.
-    if (mode === SceneMode.MORPHING) return;
+    // is hidden for it and drawn again in the mode it ends in, and says so once.
+    if (mode === SceneMode.MORPHING) {
+      if (!this.morphWarned) {
+        this.morphWarned = true;
+        console.warn(
+          `${VOLUME_WHO}: not drawn during a scene-mode morph; it is drawn again when the morph ends (docs/scene-modes.md).`,
+        );
+      }
+      return;
+    }
     assertCapabilities(frameState.context, VOLUME_WHO);
     if (isContextLost(frameState.context)) {
       this.field.reportContextLost(VOLUME_WHO);

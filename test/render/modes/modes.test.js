@@ -150,8 +150,9 @@ test("no scene mode, camera or morph stops the host's rendering; particles keep 
   expect(result.morphFrames).toBeGreaterThan(0);
   expect(result.clockAdvanced).toBe(true);
   expect(result.stepsAfter).toBeGreaterThan(result.stepsBefore);
-  // Nothing warns: both layers draw in every mode (the volume fades out for the morphs themselves).
-  expect(result.warnings).toEqual([]);
+  // Both layers draw in every mode; the volume says once that it is not drawn during the morphs themselves.
+  expect(result.warnings).toHaveLength(1);
+  expect(result.warnings[0]).toMatch(/TyphoonVolumePrimitive: not drawn during a scene-mode morph/);
   // No kind of WebGL object grows over 18 more morphs (Cesium's shader cache may free a program it no longer uses).
   for (const [kind, count] of Object.entries(result.afterLast)) {
     expect([kind, count]).toEqual([kind, Math.min(count, result.afterFirstCycle[kind])]);

@@ -146,7 +146,7 @@ describe("TyphoonVolumePrimitive.update", () => {
     spy.mockRestore();
   });
 
-  test("2D and Columbus view take the 3D path; a morph pushes nothing, asks the field nothing and never throws", () => {
+  test("2D and Columbus view take the 3D path; a morph pushes nothing, asks the field nothing, never throws and says so once", () => {
     const spy = jest.spyOn(field, "getVolumeTextures");
     const warn = jest.spyOn(console, "warn").mockImplementation(() => undefined);
     try {
@@ -162,7 +162,8 @@ describe("TyphoonVolumePrimitive.update", () => {
       for (const mode of [SceneMode.SCENE2D, SceneMode.COLUMBUS_VIEW]) {
         expect(() => volume.update(frameState({ mode, webgl2: false }))).toThrow(WEBGL2_REQUIRED_MESSAGE);
       }
-      expect(warn).not.toHaveBeenCalled();
+      expect(warn).toHaveBeenCalledTimes(1);
+      expect(String(warn.mock.calls[0][0])).toMatch(/TyphoonVolumePrimitive: not drawn during a scene-mode morph/);
     } finally {
       warn.mockRestore();
       spy.mockRestore();
