@@ -300,8 +300,9 @@ export class TyphoonVolumePrimitive {
   }
 
   /**
-   * Called by Cesium each frame. Pushes nothing when hidden, in pick passes, outside 3D (one console warning),
-   * off screen or before data arrive; never throws for a run-time condition (a lost context is reported through
+   * Called by Cesium each frame, in every scene mode (in 2D and Columbus view the ray march runs through a box of
+   * map coordinates: docs/scene-modes.md). Pushes nothing when hidden, in pick passes, during a scene-mode morph
+   * (one console warning), off screen or before data arrive; never throws for a run-time condition (a lost context is reported through
    * `field.errorEvent`).
    * @throws DeveloperError after {@link destroy}, and on the first frame of a context without WebGL2.
    */
