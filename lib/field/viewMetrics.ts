@@ -16,6 +16,8 @@ export interface FieldView {
   readonly mode?: SceneMode;
   /** Device pixels per CSS pixel (default 1): the camera's picking takes CSS pixels. */
   readonly pixelRatio?: number;
+  /** Cesium's frame number: the view rectangle is found once per frame, however many variables ask for it. */
+  readonly frameNumber?: number;
   readonly context: { readonly drawingBufferHeight: number; readonly drawingBufferWidth: number };
 }
 
@@ -64,6 +66,27 @@ const MAP_PICKS_PER_SIDE = 5;
 export function viewRectangleDegreesOf(view: FieldView, result: Float64Array): boolean {
   const camera = view.camera;
   if (camera === undefined) return false;
+  const frame = view.frameNumber;
+  if (frame === undefined || camera !== memo.camera || frame !== memo.frame || view.mode !== memo.mode) {
+    memo.known = computeViewRectangleDegrees(view, camera, memo.rectangle);
+    memo.camera = camera;
+    memo.frame = frame;
+    memo.mode = view.mode;
+  }
+  result.set(memo.rectangle);
+  return memo.known;
+}
+
+/** The last frame's view rectangle (the field asks once per variable, the particles once more). */
+const memo = {
+  camera: undefined as Camera | undefined,
+  frame: undefined as number | undefined,
+  mode: undefined as SceneMode | undefined,
+  known: false,
+  rectangle: new Float64Array(4),
+};
+
+function computeViewRectangleDegrees(view: FieldView, camera: Camera, result: Float64Array): boolean {
   if (view.mode !== undefined && view.mode !== SceneMode.SCENE3D)
     return mapViewRectangleDegreesOf(view, camera, result);
   const rectangle = camera.computeViewRectangle(undefined, scratchRectangle);

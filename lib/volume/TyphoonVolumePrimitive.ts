@@ -72,8 +72,7 @@ export class TyphoonVolumePrimitive {
   private readonly boundsKey = new Float64Array(6).fill(NaN);
   /** 2D and Columbus view: the box on the map drawn (continuous across the antimeridian) and culled by. */
   private readonly mapBounds = new MapBounds();
-  /** Whether the last render frame was in 3D, and the map's projection when it was not (pick() follows the mode). */
-  private drawnIn3D = false;
+  /** The last render frame's scene mode and map projection: pick() marches the same geometry the frame drew. */
   private lastProjection: MapProjection | undefined;
   private lastModeDrawn: SceneMode = SceneMode.SCENE3D;
   private morphWarned = false;
@@ -281,7 +280,7 @@ export class TyphoonVolumePrimitive {
       return undefined;
     const opts = this.opts;
     const geometry =
-      this.drawnIn3D || this.lastProjection === undefined
+      this.lastModeDrawn === SceneMode.SCENE3D || this.lastProjection === undefined
         ? undefined
         : mapRayGeometry(this.lastProjection, this.layout);
     return pickVolume(
@@ -311,7 +310,6 @@ export class TyphoonVolumePrimitive {
     const opts = this.opts;
     if (!opts.show || !frameState.passes.render) return;
     const mode = frameState.mode;
-    this.drawnIn3D = mode === SceneMode.SCENE3D;
     this.lastModeDrawn = mode;
     this.lastProjection = frameState.mapProjection;
     // A morph moves every point between the globe and the map (no closed-form inverse for a ray march): the volume
@@ -351,7 +349,7 @@ export class TyphoonVolumePrimitive {
     JulianDate.clone(frameState.time, this.lastTime);
     if (isEmptyBox(this.layout.box)) return;
     let bounds: BoundingSphere | OrientedBoundingBox = this.boundingSphere;
-    if (this.drawnIn3D) {
+    if (mode === SceneMode.SCENE3D) {
       updateBoundingSphere(this.layout.box, this.boundsKey, this.boundingSphere);
     } else {
       bounds = this.mapBounds.update(this.layout.box, frameState.mapProjection);
