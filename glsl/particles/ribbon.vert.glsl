@@ -1,41 +1,43 @@
 // Ribbon draw, vertex stage (Fig. 12): each particle is one triangle strip of PARTICLE_VERTICES vertices, drawn
 // as indexed triangles (k, k + 1, k + 2), BATCH_PARTICLES particles an instance (ParticleDraw.ts). Vertex 0 is
 // the head's tip, u_headLengthPx ahead of the particle along its motion (Fig. 12(1)); then two vertices (the
-// ribbon's sides) per point of the trail, from the particle's position through the points stored in the trail
-// ring buffer (Fig. 12(2)), so the first triangle is the head, 2 * u_widthPx wide at its base, and the rest the
+// ribbon's sides) per strip point, from the particle's position through the points stored in the trail ring
+// buffer (Fig. 12(2)), so the first triangle is the head, 2 * u_widthPx wide at its base, and the rest the
 // trail, u_widthPx wide, fading with the age of its points (Fig. 12(3)), coloured by speed (Fig. 12(4)). Widths
 // are in pixels: the sides are offset in window space, after projection, across the trail's window direction.
+// Every position comes placed in world space by the placement pass (place.frag.glsl): a vertex fetches two or
+// four points and its particle's colour, and converts nothing.
 // Needs defined before it: TRAIL_LENGTH (stored points), SUBDIVISIONS (strip points per trail segment: 1, or
 // more with SMOOTH_TRAILS, which follows piecewise quadratic Bezier curves through the points, Eq. 11); and the
-// chunk particle.chunk.glsl. Trail texel: (lon deg, lat deg, data height m, birth step), TRAIL_LENGTH blocks of
-// the particle texture's size stacked in y (trail.frag.glsl).
+// chunks placement.chunk.glsl and particle.chunk.glsl.
 // Strip point i: 0 is the particle, i >= 1 lies on segment s = (i - 1) / SUBDIVISIONS (from polyline point s to
-// s + 1; polyline point 0 is the particle, k >= 1 the k-th newest stored point) at t = i / SUBDIVISIONS - s in
-// (0, 1]. Points of an earlier life of the particle (another birth) end the strip: the first such point collapses
-// onto the last good one and the rest onto one point outside the clip volume, so their triangles have no area.
+// s + 1) at t = i / SUBDIVISIONS - s in (0, 1]. Points not drawn (of an earlier life of the particle, or of a
+// particle not drawn) end the strip: the first such point collapses onto the last drawn one and the rest onto one
+// point outside the clip volume, so their triangles have no area.
 // Drawn by the fusion step into the shared framebuffer (lib/fusion/): with LOG_DEPTH defined it writes Cesium's
 // log depth itself (czm_vertexLogDepth here, czm_writeLogDepth in the fragment stage), as no derived command runs.
 
-uniform highp sampler2D u_trail;
+uniform highp sampler2D u_placed;
 uniform float u_textureHeight;
-uniform float u_headSlot;
 uniform float u_widthPx;
 uniform float u_headLengthPx;
+// The placement's origin (u_origin of place.frag.glsl) in two float32 halves, as Cesium's EncodedCartesian3.
+uniform vec3 u_originHigh;
+uniform vec3 u_originLow;
 
 out vec4 v_color;
 
 ivec2 particleTexel;
-float particleBirth;
+// The placement's origin relative to the eye, exact to float32 however far both are from the Earth's centre
+// (czm_translateRelativeToEye's sum).
+vec3 originFromEye;
 
-// Polyline point k as stored: 0 = the particle's position, k >= 1 = the k-th newest stored point; (lon deg, lat
-// deg, data height m, birth step), the birth of the particle's current life for k = 0. Converted to positions only
-// where drawn: most points of a young particle are of another life, and end the strip at the price of a fetch.
-vec4 polylineTexel(int k) {
-  if (k == 0) {
-    return vec4(texelFetch(u_position, particleTexel, 0).xyz, particleBirth);
-  }
-  int slot = int(mod(u_headSlot - float(k - 1) + float(TRAIL_LENGTH), float(TRAIL_LENGTH)));
-  return texelFetch(u_trail, particleTexel + ivec2(0, slot * int(u_textureHeight)), 0);
+vec4 placedPoint(int block) {
+  return texelFetch(u_placed, placedTexel(particleTexel, block, int(u_textureHeight)), 0);
+}
+
+vec4 clipOfPlaced(vec3 placed) {
+  return czm_modelViewProjectionRelativeToEye * vec4(placed + originFromEye, 1.0);
 }
 
 #ifdef SMOOTH_TRAILS
@@ -53,43 +55,43 @@ vec3 curveAt(vec3 before, vec3 start, vec3 end, vec3 after, float t) {
 }
 #endif
 
-const int POINT_GOOD = 0;
-const int POINT_AFTER_GOOD = 1;
-const int POINT_BAD = 2;
+const int POINT_DRAWN = 0;
+const int POINT_COLLAPSED = 1;
+const int POINT_CULLED = 2;
 
-// Strip point i >= 1 (`atWC`) and the one before it on the same segment (`previousWC`, for the direction):
-// POINT_GOOD; POINT_AFTER_GOOD for the first strip point of a segment that ends at a point of another life but
-// starts at a good one (`atWC` is then that start, the last good point); POINT_BAD for the rest of another life.
-int trailPoint(int i, out vec3 previousWC, out vec3 atWC) {
-  int segment = (i - 1) / SUBDIVISIONS;
-  vec4 startTexel = polylineTexel(segment);
-  vec4 endTexel = polylineTexel(segment + 1);
-  bool startGood = startTexel.w == particleBirth;
-  if (!startGood || endTexel.w != particleBirth) {
-    if (startGood && i - 1 == segment * SUBDIVISIONS) {
-      // The last good point, where the strip's first point past it collapses.
-      atWC = toPositionWC(startTexel.xyz);
-      previousWC = atWC;
-      return POINT_AFTER_GOOD;
-    }
-    return POINT_BAD;
+// Strip point `strip` (`at`) and a point just ahead of it along the motion (`forward`, for the direction):
+// POINT_DRAWN; POINT_COLLAPSED for the first strip point of a segment that ends at a point not drawn but starts at
+// a drawn one (`at` is then that start, the last drawn point); POINT_CULLED for the rest.
+int stripPoint(int strip, out vec3 at, out vec3 forward) {
+  if (strip == 0) {
+    vec4 head = placedPoint(0);
+    at = head.xyz;
+    forward = placedPoint(AHEAD_BLOCK).xyz;
+    return head.w > 0.5 ? POINT_DRAWN : POINT_CULLED;
   }
-  vec3 start = toPositionWC(startTexel.xyz);
-  vec3 end = toPositionWC(endTexel.xyz);
+  int segment = (strip - 1) / SUBDIVISIONS;
+  vec4 start = placedPoint(segment);
+  vec4 end = placedPoint(segment + 1);
+  bool startDrawn = start.w > 0.5;
+  if (!startDrawn || end.w < 0.5) {
+    at = start.xyz;
+    forward = at;
+    return startDrawn && strip - 1 == segment * SUBDIVISIONS ? POINT_COLLAPSED : POINT_CULLED;
+  }
 #ifdef SMOOTH_TRAILS
   // Missing neighbours are reflected, so the curve ends exactly at the end points.
-  vec4 beforeTexel = segment == 0 ? vec4(0.0) : polylineTexel(segment - 1);
-  vec3 before = segment > 0 && beforeTexel.w == particleBirth ? toPositionWC(beforeTexel.xyz) : 2.0 * start - end;
-  vec4 afterTexel = segment + 1 >= TRAIL_LENGTH ? vec4(0.0) : polylineTexel(segment + 2);
-  vec3 after = segment + 1 < TRAIL_LENGTH && afterTexel.w == particleBirth ? toPositionWC(afterTexel.xyz) : 2.0 * end - start;
-  float t = float(i - segment * SUBDIVISIONS) / float(SUBDIVISIONS);
-  atWC = curveAt(before, start, end, after, t);
-  previousWC = curveAt(before, start, end, after, t - 1.0 / float(SUBDIVISIONS));
+  vec4 before = segment == 0 ? vec4(0.0) : placedPoint(segment - 1);
+  vec3 beforeAt = before.w > 0.5 ? before.xyz : 2.0 * start.xyz - end.xyz;
+  vec4 after = segment + 1 >= TRAIL_LENGTH ? vec4(0.0) : placedPoint(segment + 2);
+  vec3 afterAt = after.w > 0.5 ? after.xyz : 2.0 * end.xyz - start.xyz;
+  float t = float(strip - segment * SUBDIVISIONS) / float(SUBDIVISIONS);
+  at = curveAt(beforeAt, start.xyz, end.xyz, afterAt, t);
+  forward = curveAt(beforeAt, start.xyz, end.xyz, afterAt, t - 1.0 / float(SUBDIVISIONS));
 #else
-  previousWC = start;
-  atWC = end;
+  at = end.xyz;
+  forward = start.xyz;
 #endif
-  return POINT_GOOD;
+  return POINT_DRAWN;
 }
 
 // Offset across a window direction by `side` (-1 or +1) times half `widthPx`; in place behind the camera, where
@@ -110,44 +112,26 @@ void drawRibbon() {
     return;
   }
   particleTexel = particleTexelOf(particle);
-  vec4 state = texelFetch(u_state, particleTexel, 0);
-  particleBirth = state.z;
-  vec3 head = polylineTexel(0).xyz;
-  if (state.w < 0.5 || !onMap(head.xy)) {
+  originFromEye = (u_originHigh - czm_encodedCameraPositionMCHigh) + (u_originLow - czm_encodedCameraPositionMCLow);
+  int strip = vertex == 0 ? 0 : (vertex - 1) / 2;
+  vec3 at;
+  vec3 forward;
+  int status = stripPoint(strip, at, forward);
+  if (status != POINT_DRAWN) {
+    gl_Position = status == POINT_COLLAPSED ? clipOfPlaced(at) : CULLED;
     return;
   }
-  mapReferenceLongitude = head.x;
-  int point = (vertex - 1) / 2;
-  float side = vertex - 1 - 2 * point == 0 ? -1.0 : 1.0;
-  if (vertex == 0 || point == 0) {
-    // The head: its tip ahead of the particle, its base at the particle, across the motion.
-    vec4 velocity = texelFetch(u_velocity, particleTexel, 0);
-    vec4 color = particleColor(state, velocity.w);
-    vec3 headWC = toPositionWC(head);
-    vec4 headClip = toClip(headWC);
-    vec2 direction = windowDirectionOfWind(head, headWC, headClip, velocity.xy);
-    gl_Position = vertex == 0 ? offsetByPx(headClip, direction * u_headLengthPx) : sideOf(headClip, direction, side, 2.0 * u_widthPx);
-    v_color = color;
-    return;
+  vec4 atClip = clipOfPlaced(at);
+  vec2 direction = windowDirection(atClip, clipOfPlaced(forward));
+  if (vertex == 0) {
+    gl_Position = offsetByPx(atClip, direction * u_headLengthPx);
+  } else {
+    float side = vertex - 1 - 2 * strip == 0 ? -1.0 : 1.0;
+    gl_Position = sideOf(atClip, direction, side, strip == 0 ? 2.0 * u_widthPx : u_widthPx);
   }
-  vec3 previousWC;
-  vec3 atWC;
-  int status = trailPoint(point, previousWC, atWC);
-  if (status != POINT_GOOD) {
-    // The first point past the last good one collapses onto it; later ones go outside the clip volume.
-    gl_Position = status == POINT_AFTER_GOOD ? toClip(atWC) : CULLED;
-    return;
-  }
-  vec4 velocity = texelFetch(u_velocity, particleTexel, 0);
-  vec4 color = particleColor(state, velocity.w);
-  vec4 atClip = toClip(atWC);
-  vec4 previousClip = toClip(previousWC);
-  // Forwards along the motion, as the head's direction, so that the sides do not swap.
-  vec2 along = previousClip.w > 0.0 && atClip.w > 0.0 ? toWindowPx(previousClip) - toWindowPx(atClip) : vec2(0.0);
-  vec2 direction = dot(along, along) > 1.0e-12 ? normalize(along) : vec2(1.0, 0.0);
-  gl_Position = sideOf(atClip, direction, side, u_widthPx);
   // Older points are more transparent: opacity falls linearly to 0 at the oldest stored point.
-  float age = float(point) / float(TRAIL_LENGTH * SUBDIVISIONS);
+  vec4 color = placedPoint(COLOR_BLOCK);
+  float age = float(strip) / float(TRAIL_LENGTH * SUBDIVISIONS);
   v_color = vec4(color.rgb, color.a * (1.0 - age));
 }
 

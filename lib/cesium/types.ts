@@ -48,6 +48,8 @@ export interface FrameState {
   readonly time: Cesium.JulianDate;
   readonly frameNumber: number;
   readonly mode: Cesium.SceneMode;
+  /** 1 in 3D, 0 in 2D and Columbus view, in between during a morph (czm_morphTime). */
+  readonly morphTime: number;
   /** The 2D and Columbus view map's projection (GeographicProjection or WebMercatorProjection). */
   readonly mapProjection: Cesium.MapProjection;
   readonly camera: Cesium.Camera;
@@ -57,6 +59,12 @@ export interface FrameState {
   readonly verticalExaggeration: number;
   readonly verticalExaggerationRelativeHeight: number;
   readonly afterRender: Array<() => void>;
+}
+
+/** Cesium's EncodedCartesian3: a position split into two float32 halves for relative-to-eye rendering. */
+export interface EncodedCartesian3 {
+  readonly high: Cesium.Cartesian3;
+  readonly low: Cesium.Cartesian3;
 }
 
 export interface Texture extends Destroyable {

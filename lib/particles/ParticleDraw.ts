@@ -6,12 +6,13 @@ import {
   ComponentDatatype,
   DepthFunction,
   IndexDatatype,
+  Intersect,
   PixelDatatype,
   PixelFormat,
   OrientedBoundingBox,
   PrimitiveType,
+  SceneMode,
   type MapProjection,
-  type SceneMode,
 } from "cesium";
 import {
   boundingVolumeInSceneMode,
@@ -35,21 +36,26 @@ import {
 import type {
   Context,
   DrawCommand as DrawCommandType,
+  FrameState,
   RenderState as RenderStateType,
   Texture as TextureType,
   VertexArray,
 } from "../cesium/types";
 import type { VolumeBounds } from "../field/fieldTypes";
 import depthPackingChunk from "../../glsl/common/depthPacking.chunk.glsl";
+import colorChunk from "../../glsl/particles/color.chunk.glsl";
 import drawFrag from "../../glsl/particles/draw.frag.glsl";
 import headsVert from "../../glsl/particles/heads.vert.glsl";
 import particleChunk from "../../glsl/particles/particle.chunk.glsl";
+import placementChunk from "../../glsl/particles/placement.chunk.glsl";
+import positionChunk from "../../glsl/particles/position.chunk.glsl";
 import ribbonVert from "../../glsl/particles/ribbon.vert.glsl";
 import { ellipsoidDefines } from "../shaders/ellipsoid";
 import { ProgramCache } from "../shaders/shaderKey";
 import { RAMP_TEXELS, rampToRgba } from "./colorRamp";
 import type { ParticleTrailStyle, SpeedColorStop } from "./particleOptions";
 import type { ParticleTextures } from "./ParticleTextures";
+import { placementDefines, RibbonPlacement } from "./RibbonPlacement";
 
 /** Strip points per trail segment with Bézier smoothing on. */
 export const SMOOTH_SUBDIVISIONS = 4;
@@ -116,22 +122,32 @@ interface DrawShaderKey {
   logDepth: boolean;
 }
 
-/** The draw program for `key`: the vertex stage places the strip or sprite, the fragment stage packs depth for fusion. */
+/**
+ * The draw program for `key`: the vertex stage places the strip (from the placement texture) or the sprite (from
+ * the state textures), the fragment stage packs depth for fusion.
+ */
 function createDrawProgram(context: Context, key: DrawShaderKey) {
   const depthDefines = key.logDepth ? ["LOG_DEPTH"] : [];
   const heads = key.style === "head";
-  const vertexDefines = [...ellipsoidDefines(), ...depthDefines];
-  if (!heads) {
-    vertexDefines.push(`TRAIL_LENGTH ${key.trailLength}`, `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`);
+  const particleVertices = particleVerticesOf(key);
+  const vertexDefines = [
+    ...depthDefines,
+    `PARTICLE_VERTICES ${particleVertices}`,
+    `BATCH_PARTICLES ${batchParticles(particleVertices)}`,
+  ];
+  if (heads) {
+    vertexDefines.push(...ellipsoidDefines());
+  } else {
+    vertexDefines.push(...placementDefines(key.trailLength), `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`);
     if (key.smooth) vertexDefines.push("SMOOTH_TRAILS");
   }
-  const particleVertices = particleVerticesOf(key);
-  vertexDefines.push(`PARTICLE_VERTICES ${particleVertices}`, `BATCH_PARTICLES ${batchParticles(particleVertices)}`);
   const fragmentDefines = heads ? [...depthDefines, "POINT_HEADS"] : depthDefines;
   return ShaderProgram.fromCache({
     context,
     vertexShaderSource: new ShaderSource({
-      sources: [particleChunk, heads ? headsVert : ribbonVert],
+      sources: heads
+        ? [positionChunk, colorChunk, particleChunk, headsVert]
+        : [placementChunk, particleChunk, ribbonVert],
       defines: vertexDefines,
     }),
     fragmentShaderSource: new ShaderSource({ sources: [depthPackingChunk, drawFrag], defines: fragmentDefines }),
@@ -161,7 +177,16 @@ export class ParticleDraw {
   readonly params = new DrawParameters();
   readonly command: DrawCommandType;
   private readonly programs = new ProgramCache(createDrawProgram);
-  private readonly key: DrawShaderKey = { style: "ribbon", trailLength: 0, smooth: false, logDepth: false };
+  private readonly key: DrawShaderKey = {
+    style: "ribbon",
+    trailLength: 0,
+    smooth: false,
+    logDepth: false,
+  };
+  /** The ribbon's placement pass; made for the first ribbon, freed when the style changes to heads. */
+  private placement: RibbonPlacement | undefined;
+  /** Counts colour-ramp uploads (the placement writes colours). */
+  private rampVersion = 0;
   private builtParticleVertices = 0;
   private vertexArray: VertexArray | undefined;
   private rampTexture: TextureType | undefined;
@@ -193,13 +218,14 @@ export class ParticleDraw {
         u_position: () => t()?.stateRead.position,
         u_velocity: () => t()?.stateRead.velocity,
         u_state: () => t()?.stateRead.state,
-        u_trail: () => t()?.trail,
+        u_placed: () => this.placement?.texture,
+        u_originHigh: () => this.placement?.encodedOrigin.high,
+        u_originLow: () => this.placement?.encodedOrigin.low,
         u_colorRamp: () => this.rampTexture,
         u_speedRangeMps: () => p.speedRangeMps,
         u_textureWidth: () => t()?.width ?? 1,
         u_particleCount: () => this.particleCount,
         u_textureHeight: () => t()?.height ?? 1,
-        u_headSlot: () => p.headSlot,
         u_widthPx: () => p.widthPx,
         u_headLengthPx: () => p.headLengthPx,
         u_opacity: () => p.opacity,
@@ -214,6 +240,7 @@ export class ParticleDraw {
     const { minimumMps, maximumMps } = rampToRgba(stops, this.rampTexels);
     this.params.speedRangeMps.x = minimumMps;
     this.params.speedRangeMps.y = maximumMps;
+    this.rampVersion++;
     const source = { width: RAMP_TEXELS, height: 1, arrayBufferView: this.rampTexels };
     if (this.rampTexture === undefined) {
       this.rampTexture = new Texture({
@@ -232,28 +259,31 @@ export class ParticleDraw {
   }
 
   /**
-   * Makes the command ready to draw `count` particles from `textures` in `style`. Performance: compiles the draw
-   * shader only when the style, trail length, smoothing or log depth changed; otherwise sets a few fields.
+   * Makes the command ready to draw `count` particles from `textures` in `style`, and returns the ribbon's
+   * placement pass when it must run first this frame (undefined otherwise: heads, nothing changed since it last
+   * ran, or the particles outside the view in 3D, where it runs once they are back).
+   * Performance: compiles the draw shader only when the style, trail length, smoothing or log depth changed;
+   * otherwise sets a few fields and compares the placement's inputs.
    */
   prepare(
-    context: Context,
+    frameState: FrameState,
     textures: ParticleTextures,
     count: number,
     style: ParticleTrailStyle,
     smooth: boolean,
-    logDepth: boolean,
     bounds: VolumeBounds,
-    mode: SceneMode,
-    projection: MapProjection,
-  ): void {
+  ): DrawCommandType | undefined {
+    const { context, mode, mapProjection } = frameState;
     this.textures = textures;
+    const heads = style === "head";
+    if (heads) this.releasePlacement();
+    const placement = heads ? undefined : this.ensurePlacement(context, textures);
     const key = this.key;
     key.style = style;
     key.trailLength = textures.trailLength;
     key.smooth = smooth;
-    key.logDepth = logDepth;
+    key.logDepth = frameState.useLogDepth;
     const program = this.programs.get(context, key);
-    const heads = style === "head";
     const particleVertices = particleVerticesOf(key);
     if (this.vertexArray === undefined || particleVertices !== this.builtParticleVertices) {
       this.vertexArray?.destroy();
@@ -284,9 +314,9 @@ export class ParticleDraw {
       depthMask: true,
       blending: BlendingState.PRE_MULTIPLIED_ALPHA_BLEND,
     });
-    this.updateSpheres(bounds, projection);
+    this.updateSpheres(bounds, mapProjection);
     this.boundingVolume = boundingVolumeInSceneMode(this.globeSphere, this.mapBox, mode, this.morphSphere);
-    mapProjectionUniform(projection, this.params.mapProjection);
+    mapProjectionUniform(mapProjection, this.params.mapProjection);
     const command = this.command;
     command.boundingVolume = this.boundingVolume;
     command.primitiveType = heads ? PrimitiveType.POINTS : PrimitiveType.TRIANGLES;
@@ -294,6 +324,27 @@ export class ParticleDraw {
     command.vertexArray = this.vertexArray;
     command.renderState = this.renderState;
     command.instanceCount = Math.ceil(count / batchParticles(particleVertices));
+    if (placement === undefined) return undefined;
+    placement.setOrigin(this.boundingVolume.center);
+    // Out of view on the globe the placement waits (its inputs stay unseen); in 2D a second viewport may show
+    // what the camera's own culling volume does not, so there it always runs.
+    const outOfView =
+      mode === SceneMode.SCENE3D &&
+      frameState.cullingVolume.computeVisibility(this.boundingVolume) === Intersect.OUTSIDE;
+    if (outOfView) return undefined;
+    return placement.commandIfStale(this.params, textures.stateVersion, frameState.morphTime, this.rampVersion);
+  }
+
+  /** The placement for `textures`, made on first use. */
+  private ensurePlacement(context: Context, textures: ParticleTextures): RibbonPlacement {
+    this.placement ??= new RibbonPlacement(
+      this.command.owner,
+      this.params,
+      () => this.textures,
+      () => this.rampTexture,
+    );
+    this.placement.ensure(context, textures);
+    return this.placement;
   }
 
   private updateSpheres(bounds: VolumeBounds, projection: MapProjection): void {
@@ -320,14 +371,22 @@ export class ParticleDraw {
     mapBoxOf(drawn, projection, this.mapBox);
   }
 
-  /** Forgets the textures before they are destroyed. */
+  /** Forgets the textures before they are destroyed (the placement runs again for the next ones). */
   forgetTextures(): void {
     this.textures = undefined;
+    this.placement?.invalidate();
+  }
+
+  /** Frees the ribbon's placement (after a change to heads: 16 bytes per particle per block). */
+  releasePlacement(): void {
+    this.placement?.destroy();
+    this.placement = undefined;
   }
 
   /** Frees the program, vertex array, buffers, ramp texture and render state. */
   destroy(): void {
     this.programs.destroy();
+    this.releasePlacement();
     // The vertex array destroys its buffers (Cesium's vertexArrayDestroyable).
     this.vertexArray?.destroy();
     this.rampTexture?.destroy();

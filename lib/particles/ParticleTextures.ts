@@ -70,6 +70,7 @@ export class ParticleTextures {
   readonly trailFramebuffer: FramebufferType;
   private readonly sets: readonly [StateSet, StateSet];
   private readIndex = 0;
+  private version = 0;
   private destroyed = false;
 
   /**
@@ -107,6 +108,12 @@ export class ParticleTextures {
   /** Makes the set just written the current one. The only place the ping-pong pairs are swapped. */
   swap(): void {
     this.readIndex = 1 - this.readIndex;
+    this.version++;
+  }
+
+  /** Changes whenever the current state does (a step or an upload): what reads it may be stale. */
+  get stateVersion(): number {
+    return this.version;
   }
 
   /** Overwrites the current state (one texel per particle, width × height × 4 floats each). */
@@ -115,6 +122,7 @@ export class ParticleTextures {
     stateRead.position.copyFrom({ source: { width, height, arrayBufferView: position } });
     stateRead.velocity.copyFrom({ source: { width, height, arrayBufferView: velocity } });
     stateRead.state.copyFrom({ source: { width, height, arrayBufferView: state } });
+    this.version++;
   }
 
   /** GPU bytes held. */

@@ -43,9 +43,10 @@ export interface ParticleSnapshot {
  * particles.setOptions({ widthPx: 2, trailLength: 24 });
  *
  * Performance: per frame one update pass (one texel per particle, see docs/particles.md for the texture fetches
- * of each integrator), a trail copy every `trailIntervalS`, and one instanced draw: count strips of
- * 3 + 2 × trailLength vertices (2 × 4 per stored point with `smoothTrails`), or count point sprites with
- * `trailStyle: "head"`. No allocation per frame.
+ * of each integrator), a trail copy every `trailIntervalS`, for ribbons a placement pass after each step (one
+ * texel per particle and trail point: positions converted once, not by every vertex), and one instanced draw:
+ * count strips of 3 + 2 × trailLength vertices (2 × 4 per stored point with `smoothTrails`), or count point
+ * sprites with `trailStyle: "head"`. No allocation per frame.
  */
 export class WindParticlePrimitive {
   /** The field the particles move through. */
@@ -156,17 +157,29 @@ export class WindParticlePrimitive {
     // A step that follows the clock samples the field from the step's start: the bracketing pair and weight of
     // [start, end] (at the end of the time range the field would already report the last step alone).
     const startMs = step !== undefined && step.followsClock ? timeMs - step.dtS * 1000 : timeMs;
+    const draws = this.frameCommand.draws;
+    draws.length = 0;
     if (!frameWindInto(this.field, fs, this.names, withW, startMs, this.wind)) {
       // Nothing to step through yet: the first frame with data starts from rest instead of jumping. In
       // requestRenderMode nothing else would render again when the field's tiles arrive, so ask for frames.
       this.clock.restart();
       this.wantsFrames = true;
       fs.afterRender.push(this.requestNextFrame);
+      // While u and v change time steps a frame or more apart (each keeps its last pair until its next one is
+      // in), the particles stay on screen where they are.
+      if (this.textures !== undefined && this.wind.u !== undefined) this.submitFrame(fs, this.textures);
       return;
     }
     const textures = this.ensureResources(context, withW);
     if (step !== undefined) this.queueStep(fs, textures, step);
-    this.queueDraw(fs, context, textures);
+    this.submitFrame(fs, textures);
+  }
+
+  /** Queues the draw (and the ribbon's placement where due), then submits the frame's passes if it has any. */
+  private submitFrame(fs: FrameState, textures: ParticleTextures): void {
+    this.queueDraw(fs, textures);
+    const draws = this.frameCommand.draws;
+    if (draws.length > 0) fs.commandList.push(this.frameCommand);
     if (this.wantsFrames && this.opts.requestRenderWhileAnimating) fs.afterRender.push(this.requestNextFrame);
   }
 
@@ -197,14 +210,13 @@ export class WindParticlePrimitive {
     return this.textures;
   }
 
-  /** Fills the step's uniforms and queues the update pass (and the trail pass when a point is due). */
+  /** Fills the step's uniforms and queues the update pass (and the trail pass when a point is due) into the frame's draws. */
   private queueStep(fs: FrameState, textures: ParticleTextures, step: FrameStep): void {
     if (step.reset) this.needsReset = true;
     this.wantsFrames = step.dtS > 0 || this.opts.speedFactor > 0;
     if (step.dtS <= 0 && !this.needsReset) return;
     this.fillStepParameters(fs, step);
     const draws = this.frameCommand.draws;
-    draws.length = 0;
     draws.push(this.passes.queueStep(textures));
     this.trailElapsedS += step.dtS;
     const interval = this.opts.trailIntervalS;
@@ -214,7 +226,6 @@ export class WindParticlePrimitive {
       draws.push(this.passes.queueTrail(textures, this.headSlot));
     }
     this.needsReset = false;
-    fs.commandList.push(this.frameCommand);
   }
 
   private fillStepParameters(fs: FrameState, step: FrameStep): void {
@@ -247,8 +258,11 @@ export class WindParticlePrimitive {
     p.w1 = wind.w?.texture1;
   }
 
-  /** The one place that queues the particles' draw: into the fusion group's shared framebuffer. */
-  private queueDraw(fs: FrameState, context: Context, textures: ParticleTextures): void {
+  /**
+   * The one place that queues the particles' draw: into the fusion group's shared framebuffer, after the ribbon's
+   * placement pass where that must run (in the frame's draws, after the step's).
+   */
+  private queueDraw(fs: FrameState, textures: ParticleTextures): void {
     const d = this.draw.params;
     d.widthPx = this.opts.widthPx;
     d.headLengthPx = this.opts.headLengthPx;
@@ -261,17 +275,15 @@ export class WindParticlePrimitive {
     );
     d.headSlot = this.headSlot;
     const { opts } = this;
-    this.draw.prepare(
-      context,
+    const placement = this.draw.prepare(
+      fs,
       textures,
       opts.particleCount,
       opts.trailStyle,
       opts.smoothTrails,
-      fs.useLogDepth,
       this.wind.u!.bounds,
-      fs.mode,
-      fs.mapProjection,
     );
+    if (placement !== undefined) this.frameCommand.draws.push(placement);
     this.fusion!.submitParticles(fs, this.draw.command, this.draw.boundingVolume);
   }
 

@@ -1,7 +1,7 @@
 /**
  * The one full-screen vertex shader (glsl/common/fullscreen.vert.glsl) and its attribute locations, as Cesium's
  * `context.getViewportQuadVertexArray()` binds them. Used by every full-screen pass: the volume's ray march and
- * edges, the particles' update and trail passes, the fusion step's present pass.
+ * edges, the particles' update, trail and placement passes, the fusion step's present pass.
  */
 import fullscreenVertex from "../../glsl/common/fullscreen.vert.glsl";
 

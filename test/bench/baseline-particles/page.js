@@ -123,7 +123,7 @@ function countingFetch() {
  * as our head and a trail of that many points that far apart at the median wind speed (the matched-trail row).
  * @param {{ manifest: string, width: number, height: number, time: string, dtS: number, camera: any,
  *   size: number, rounds: number, framesPerBlock: number, ours: Record<string, object>,
- *   matchTrail?: { points: number, intervalS: number } }} spec
+ *   matchTrail?: { points: number, intervalS: number }, warmupSteps?: number }} spec
  */
 export async function runCosts(spec) {
   const viewer = bareViewer(spec.width, spec.height);
@@ -164,8 +164,10 @@ export async function runCosts(spec) {
     pinStep(theirs);
     viewer.render();
   };
-  // Warm-up: shaders compiled, the field's textures loaded (asynchronously) and a few steps of each.
-  for (let i = 0; i < 300 && (ours.some((o) => o.stepCount < 3) || i < 5); i++) {
+  // Warm-up: shaders compiled, the field's textures loaded (asynchronously) and `warmupSteps` steps of each (by
+  // default 3; as many as a trail has points for the steady state, where every stored point is drawn).
+  const warmupSteps = spec.warmupSteps ?? 3;
+  for (let i = 0; i < 300 + warmupSteps && (ours.some((o) => o.stepCount < warmupSteps) || i < 5); i++) {
     render();
     await nextTask();
   }
@@ -178,10 +180,21 @@ export async function runCosts(spec) {
     const shift = round % order.length;
     for (const which of [...order.slice(shift), ...order.slice(0, shift)]) {
       for (const [name, layer] of Object.entries(shown)) layer.show = name === which;
+      // The field's tiles for the clock's time steps arrive between blocks (a timed frame never yields to them).
+      await requests.settled();
+      await nextTask();
       // A settling frame, waited for like the timed ones (SwiftShader finishes a frame in the background, and the
       // next frame's pixel read would wait for it too): ours steps 0 s on the frame it is shown again.
       await timer.time(render);
+      const primitive = ours.find((o) => o === shown[which]);
+      const stepsBefore = primitive?.stepCount ?? 0;
       for (let i = 0; i < spec.framesPerBlock; i++) frames[which].push((await timer.time(render)).wallMs);
+      // Every timed frame of ours must have stepped (u and v at one time step), or it timed a lighter frame.
+      if (primitive !== undefined && primitive.stepCount - stepsBefore !== spec.framesPerBlock) {
+        throw new Error(
+          `baseline: ${which} stepped ${primitive.stepCount - stepsBefore} of ${spec.framesPerBlock} timed frames`,
+        );
+      }
       lit[which] = litFraction(viewer);
     }
   }

@@ -1,9 +1,10 @@
 // Browser side of the particle life-cycle tests: density over a long run, 100 create/destroy cycles with every
-// WebGL object counted, and run-time option changes with the shader programs and textures they create counted.
+// WebGL object counted, run-time option changes with the shader programs and textures they create counted, and the
+// frames while u and v change time steps apart.
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { countGlObjects } from "/test/support/page/gl-objects.js";
-import { testViewer, wait } from "/test/support/page/viewer.js";
+import { readCanvas, testViewer, wait } from "/test/support/page/viewer.js";
 
 async function makeViewer(manifestUrl, camera, time) {
   const viewer = testViewer(160, 120);
@@ -280,4 +281,56 @@ export async function runRequestRender({ manifestUrl }) {
   field.destroy();
   viewer.destroy();
   return { started, requested, stepsWithoutAsking };
+}
+
+/**
+ * The frames while u and v are at different time steps (each keeps its last pair until its next one is in, so at a
+ * time step's change one may be a frame or more ahead): here v is held a pair ahead of u for three frames in which
+ * the wall clock runs. Returns the canvas before (a frame that did not step), whether each held frame showed
+ * exactly that, the steps taken while held and after.
+ */
+export async function runPairSwitch({ manifestUrl }) {
+  const { viewer, field } = await makeViewer(
+    manifestUrl,
+    { longitude: 117.5, latitude: 20, height: 9.0e6 },
+    "2017-08-23T04:00:00Z",
+  );
+  let wallMs = 0;
+  const particles = new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 256, wallClockMs: () => wallMs });
+  viewer.scene.primitives.add(particles);
+  await start(viewer, particles);
+  for (let k = 0; k < 3; k++) {
+    wallMs += 1000 / 30;
+    viewer.render();
+  }
+  // A frame without wall-clock time: no step, the particles where they are.
+  viewer.render();
+  const before = readCanvas(viewer);
+  const lit = before.filter((value, i) => i % 4 !== 3 && value > 0).length;
+  const getVolumeTextures = field.getVolumeTextures.bind(field);
+  field.getVolumeTextures = (view, variable, time) => {
+    const textures = getVolumeTextures(view, variable, time);
+    if (variable !== "v" || textures === undefined) return textures;
+    return { ...textures, timeIndex0: textures.timeIndex0 + 1, timeIndex1: textures.timeIndex1 + 1 };
+  };
+  const heldSteps = particles.stepCount;
+  const heldFramesSame = [];
+  for (let k = 0; k < 3; k++) {
+    wallMs += 1000 / 30;
+    viewer.render();
+    const now = readCanvas(viewer);
+    heldFramesSame.push(now.every((value, i) => value === before[i]));
+  }
+  const stepsWhileHeld = particles.stepCount - heldSteps;
+  field.getVolumeTextures = getVolumeTextures;
+  const afterSteps = particles.stepCount;
+  for (let k = 0; k < 3; k++) {
+    wallMs += 1000 / 30;
+    viewer.render();
+  }
+  const stepsAfter = particles.stepCount - afterSteps;
+  viewer.scene.primitives.remove(particles);
+  field.destroy();
+  viewer.destroy();
+  return { lit, heldFramesSame, stepsWhileHeld, stepsAfter };
 }

@@ -1,6 +1,6 @@
 // The particle life cycle in a real browser over the sample typhoon: density stays even over a long run,
-// destroy() frees every WebGL object over 100 create/destroy cycles, and run-time option changes rebuild only
-// what depends on them.
+// destroy() frees every WebGL object over 100 create/destroy cycles, run-time option changes rebuild only what
+// depends on them, and the particles stay on screen while u and v change time steps apart.
 import { rmSync } from "node:fs";
 import path from "node:path";
 import { openHarness } from "../../support/harness.js";
@@ -116,17 +116,19 @@ test("run-time option changes rebuild only what depends on them", async () => {
   for (const name of ["widthPx", "speedFactor", "lifetimeRangeS", "colorRamp", "levels"]) {
     expect([name, byName[name].programs, byName[name].textures]).toEqual([name, 0, 0]);
   }
-  // One shader each; new textures only where the state's size changes (6 state + 1 trail texture).
+  // One shader each; new textures only where the state's size changes (6 state, 1 trail and the ribbon's 1
+  // placement texture).
   expect([byName.integrator.programs, byName.integrator.textures]).toEqual([1, 0]);
   expect([byName.smoothTrails.programs, byName.smoothTrails.textures]).toEqual([1, 0]);
-  // Heads alone and back: one new shader, then the ribbon's again (cached), and the trail textures are kept.
+  // Heads alone and back: one new shader, then the ribbon's again (cached); the state and trail textures are
+  // kept, and the ribbon's placement texture, freed for heads, is made again.
   const styles = result.results.filter((r) => r.change === "trailStyle");
   expect(styles.map((r) => [r.programs, r.textures])).toEqual([
     [1, 0],
-    [0, 0],
+    [0, 1],
   ]);
-  expect(byName.trailLength.textures).toBe(7);
-  expect(byName.particleCount.textures).toBe(7);
+  expect(byName.trailLength.textures).toBe(8);
+  expect(byName.particleCount.textures).toBe(8);
   expect(byName.particleCount.count).toBe(512);
   // The simulation kept running through every change, and all particles are alive after each.
   for (const r of result.results) {
@@ -144,4 +146,15 @@ test("in requestRenderMode the particles ask for frames while the field loads an
   expect(result.requested).toEqual([true, false, false]);
   expect(result.stepsWithoutAsking[0]).toBe(5);
   expect(result.stepsWithoutAsking[2]).toBe(0);
+});
+
+test("while u and v are at different time steps the particles stay on screen, unmoved, and then move on", async () => {
+  const result = await inPage("runPairSwitch", {});
+  expect(result.problems).toEqual([]);
+  expect(result.lit).toBeGreaterThan(100);
+  // Each held frame is the frame before, pixel for pixel: drawn where they were, not stepped with a torn wind.
+  expect(result.heldFramesSame).toEqual([true, true, true]);
+  expect(result.stepsWhileHeld).toBe(0);
+  // Then on: the first frame after starts from rest (the held time is not jumped over), the next two step.
+  expect(result.stepsAfter).toBe(2);
 });
