@@ -21,7 +21,7 @@ uniform highp sampler2D u_placed;
 uniform float u_textureHeight;
 uniform float u_widthPx;
 uniform float u_headLengthPx;
-// The placement's origin (u_origin of place.frag.glsl) in two float32 halves, as Cesium's EncodedCartesian3.
+// The placement's origin (u_origin of place.frag.glsl) in two float32 halves (lib/geometry/encodedPosition.ts).
 uniform vec3 u_originHigh;
 uniform vec3 u_originLow;
 

@@ -101,10 +101,6 @@ interface PrivateCesium {
     readonly maximum3DTextureSize: number;
     readonly maximumTextureImageUnits: number;
   };
-  /** A Cartesian3 as two float32 halves (high: multiples of 65536 m, low: the rest), as czm_encodedCameraPositionMC*. */
-  EncodedCartesian3: {
-    fromCartesian(cartesian: Cesium.Cartesian3, result?: T.EncodedCartesian3): T.EncodedCartesian3;
-  };
   TextureMinificationFilter: { NEAREST: number; LINEAR: number };
   TextureMagnificationFilter: { NEAREST: number; LINEAR: number };
   TextureWrap: { CLAMP_TO_EDGE: number; REPEAT: number };
@@ -145,8 +141,6 @@ export type Buffer = T.Buffer;
 export const BufferUsage = privateCesium.BufferUsage;
 export const Pass = privateCesium.Pass;
 export const ContextLimits = privateCesium.ContextLimits;
-export const EncodedCartesian3 = privateCesium.EncodedCartesian3;
-export type EncodedCartesian3 = T.EncodedCartesian3;
 export const TextureMinificationFilter = privateCesium.TextureMinificationFilter;
 export const TextureMagnificationFilter = privateCesium.TextureMagnificationFilter;
 export const TextureWrap = privateCesium.TextureWrap;

@@ -61,12 +61,6 @@ export interface FrameState {
   readonly afterRender: Array<() => void>;
 }
 
-/** Cesium's EncodedCartesian3: a position split into two float32 halves for relative-to-eye rendering. */
-export interface EncodedCartesian3 {
-  readonly high: Cesium.Cartesian3;
-  readonly low: Cesium.Cartesian3;
-}
-
 export interface Texture extends Destroyable {
   readonly width: number;
   readonly height: number;
@@ -144,8 +138,8 @@ export interface VertexAttributeSpec {
 /** What {@link createOncePerFrameCommand} returns: pushed onto `frameState.commandList` like a ComputeCommand. */
 export interface OncePerFrameCommand {
   readonly pass: number;
-  /** The draws to run, in order; the owner may change the list between frames. */
-  readonly draws: DrawCommand[];
+  /** The draws (and clears) to run, in order; the owner may change the list between frames. */
+  readonly draws: Array<DrawCommand | ClearCommand>;
   owner: unknown;
   execute(computeEngine: unknown): void;
 }

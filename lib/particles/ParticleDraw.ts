@@ -52,7 +52,7 @@ import positionChunk from "../../glsl/particles/position.chunk.glsl";
 import ribbonVert from "../../glsl/particles/ribbon.vert.glsl";
 import { ellipsoidDefines } from "../shaders/ellipsoid";
 import { ProgramCache } from "../shaders/shaderKey";
-import { RAMP_TEXELS, rampToRgba } from "./colorRamp";
+import { lifeFadeDefine, RAMP_TEXELS, rampToRgba } from "./colorRamp";
 import type { ParticleTrailStyle, SpeedColorStop } from "./particleOptions";
 import type { ParticleTextures } from "./ParticleTextures";
 import { placementDefines, RibbonPlacement } from "./RibbonPlacement";
@@ -136,7 +136,7 @@ function createDrawProgram(context: Context, key: DrawShaderKey) {
     `BATCH_PARTICLES ${batchParticles(particleVertices)}`,
   ];
   if (heads) {
-    vertexDefines.push(...ellipsoidDefines());
+    vertexDefines.push(...ellipsoidDefines(), lifeFadeDefine());
   } else {
     vertexDefines.push(...placementDefines(key.trailLength), `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`);
     if (key.smooth) vertexDefines.push("SMOOTH_TRAILS");
@@ -219,8 +219,8 @@ export class ParticleDraw {
         u_velocity: () => t()?.stateRead.velocity,
         u_state: () => t()?.stateRead.state,
         u_placed: () => this.placement?.texture,
-        u_originHigh: () => this.placement?.encodedOrigin.high,
-        u_originLow: () => this.placement?.encodedOrigin.low,
+        u_originHigh: () => this.placement?.originHigh,
+        u_originLow: () => this.placement?.originLow,
         u_colorRamp: () => this.rampTexture,
         u_speedRangeMps: () => p.speedRangeMps,
         u_textureWidth: () => t()?.width ?? 1,

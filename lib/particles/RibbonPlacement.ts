@@ -3,7 +3,6 @@ import {
   clampedSampler,
   ContextLimits,
   DrawCommand,
-  EncodedCartesian3,
   Framebuffer,
   PixelDatatype,
   PixelFormat,
@@ -16,7 +15,6 @@ import {
 import type {
   Context,
   DrawCommand as DrawCommandType,
-  EncodedCartesian3 as EncodedCartesian3Type,
   Framebuffer as FramebufferType,
   RenderState as RenderStateType,
   Texture as TextureType,
@@ -25,9 +23,11 @@ import colorChunk from "../../glsl/particles/color.chunk.glsl";
 import placeFrag from "../../glsl/particles/place.frag.glsl";
 import placementChunk from "../../glsl/particles/placement.chunk.glsl";
 import positionChunk from "../../glsl/particles/position.chunk.glsl";
+import { encodePosition } from "../geometry/encodedPosition";
 import { ellipsoidDefines } from "../shaders/ellipsoid";
 import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
 import { ProgramCache } from "../shaders/shaderKey";
+import { lifeFadeDefine } from "./colorRamp";
 import type { ParticleTextures } from "./ParticleTextures";
 
 /**
@@ -79,7 +79,7 @@ function createPlacementProgram(context: Context, key: PlacementShaderKey) {
     vertexShaderSource: FULLSCREEN_VERTEX_SHADER,
     fragmentShaderSource: new ShaderSource({
       sources: [positionChunk, colorChunk, placementChunk, placeFrag],
-      defines: [...ellipsoidDefines(), ...placementDefines(key.trailLength)],
+      defines: [...ellipsoidDefines(), lifeFadeDefine(), ...placementDefines(key.trailLength)],
     }),
     attributeLocations: FULLSCREEN_ATTRIBUTES,
   });
@@ -107,7 +107,8 @@ export class RibbonPlacement {
   readonly command: DrawCommandType;
   /** Where placed positions are measured from (the draw's bounds' centre), and its two float32 halves. */
   readonly origin = new Cartesian3();
-  encodedOrigin: EncodedCartesian3Type = EncodedCartesian3.fromCartesian(Cartesian3.ZERO);
+  readonly originHigh = new Cartesian3();
+  readonly originLow = new Cartesian3();
   private readonly programs = new ProgramCache(createPlacementProgram);
   private readonly key: PlacementShaderKey = { trailLength: 0 };
   private layoutBuilt: PlacementLayout | undefined;
@@ -198,7 +199,7 @@ export class RibbonPlacement {
   setOrigin(center: Cartesian3): void {
     if (Cartesian3.equals(center, this.origin)) return;
     Cartesian3.clone(center, this.origin);
-    this.encodedOrigin = EncodedCartesian3.fromCartesian(center, this.encodedOrigin);
+    encodePosition(center, this.originHigh, this.originLow);
   }
 
   /**

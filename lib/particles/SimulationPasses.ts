@@ -7,6 +7,7 @@ import type {
   Texture,
   Texture3D,
 } from "../cesium/types";
+import densityCellChunk from "../../glsl/particles/densityCell.chunk.glsl";
 import eulerChunk from "../../glsl/particles/euler.chunk.glsl";
 import randomChunk from "../../glsl/particles/random.chunk.glsl";
 import rk2Chunk from "../../glsl/particles/rk2.chunk.glsl";
@@ -21,6 +22,8 @@ import { EARTH_RADIUS_M, MINIMUM_COS_LATITUDE } from "./integrators";
 import type { ParticleIntegrator } from "./particleOptions";
 import { PARTICLE_LIMITS } from "./particleOptions";
 import type { ParticleTextures, StateSet } from "./ParticleTextures";
+import { lifeFadeDefine } from "./colorRamp";
+import { DENSITY_CELLS } from "./DensityPass";
 
 const INTEGRATOR_CHUNKS: Record<ParticleIntegrator, string> = { euler: eulerChunk, rk2: rk2Chunk, rk4: rk4Chunk };
 
@@ -32,6 +35,8 @@ export interface UpdateShaderKey {
   readonly heightCount: number;
   readonly integrator: ParticleIntegrator;
   readonly verticalMotion: boolean;
+  /** Shed particles where they crowd (`densityRelaxationS` > 0): the update pass reads the density pass's counts. */
+  readonly evenDensity: boolean;
 }
 
 /** The update pass's program for `key`: the chunks in dependency order, the pass last. */
@@ -48,8 +53,11 @@ function createUpdateProgram(context: Context, key: UpdateShaderKey) {
         floatDefine("EARTH_RADIUS_M", EARTH_RADIUS_M),
         floatDefine("MINIMUM_COS_LATITUDE", MINIMUM_COS_LATITUDE),
         ...(key.verticalMotion ? ["VERTICAL_MOTION"] : []),
+        `DENSITY_CELLS ${DENSITY_CELLS}`,
+        lifeFadeDefine(),
+        ...(key.evenDensity ? ["EVEN_DENSITY"] : []),
       ],
-      sources: [randomChunk, windChunk, INTEGRATOR_CHUNKS[key.integrator], updateFrag],
+      sources: [randomChunk, windChunk, INTEGRATOR_CHUNKS[key.integrator], densityCellChunk, updateFrag],
     }),
     attributeLocations: FULLSCREEN_ATTRIBUTES,
   });
@@ -89,6 +97,12 @@ export class StepParameters {
   v1: Texture3D | undefined;
   w0: Texture3D | undefined;
   w1: Texture3D | undefined;
+  /** The density pass's counts per cell, and the count above which a cell sheds particles (EVEN_DENSITY). */
+  density: Texture | undefined;
+  /** (An even share of the counted particles per cell, the count above which a cell is crowded.) */
+  readonly densityShares = new Cartesian2(1, 1);
+  /** 1 / densityRelaxationS: the shedding rate, per simulated second, where the density is far above the mean. */
+  densityRatePerS = 0;
 }
 
 /**
@@ -143,6 +157,9 @@ export class SimulationPasses {
         u_periodic: () => p.periodic,
         u_heightsM: () => p.heightsM,
         u_textureWidth: () => this.textureWidth,
+        u_density: tex(() => p.density),
+        u_densityShares: () => p.densityShares,
+        u_densityRatePerS: () => p.densityRatePerS,
       },
     });
     this.trailCommand = new DrawCommand({

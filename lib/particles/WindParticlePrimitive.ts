@@ -1,4 +1,4 @@
-import { DeveloperError, RuntimeError } from "cesium";
+import { Cartesian4, DeveloperError, RuntimeError } from "cesium";
 import { assertCapabilities } from "../cesium/capabilities";
 import { createOncePerFrameCommand } from "../cesium/commands";
 import { isContextLost, readFloatTexture } from "../cesium/gl";
@@ -9,6 +9,7 @@ import { toTimeMs } from "../field/fieldTime";
 import type { TyphoonField } from "../field/TyphoonField";
 import { boundsInto, frameWindInto, spawnRectangleInto, windVariablesOf, type FrameWind } from "./fieldWind";
 import { resolveOptions, type ResolvedParticleOptions, type WindParticleOptions } from "./particleOptions";
+import { DensityPass } from "./DensityPass";
 import { ParticleDraw } from "./ParticleDraw";
 import { COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE, ParticleTextures } from "./ParticleTextures";
 import { SimulationClock, type FrameStep } from "./simulationClock";
@@ -56,12 +57,14 @@ export class WindParticlePrimitive {
   private textures: ParticleTextures | undefined;
   private readonly passes: SimulationPasses;
   private readonly draw: ParticleDraw;
+  private readonly density: DensityPass;
   private readonly clock = new SimulationClock();
   private readonly frameCommand = createOncePerFrameCommand(this);
   private readonly shaderKey: { -readonly [K in keyof UpdateShaderKey]: UpdateShaderKey[K] } = {
     heightCount: 0,
     integrator: "rk2",
     verticalMotion: false,
+    evenDensity: false,
   };
   private readonly wind: FrameWind = { u: undefined, v: undefined, w: undefined, weightPerS: 0 };
   private context: Context | undefined;
@@ -95,6 +98,7 @@ export class WindParticlePrimitive {
     this.explicitFusion = options.fusionGroup;
     this.passes = new SimulationPasses(this);
     this.draw = new ParticleDraw(this);
+    this.density = new DensityPass(this);
   }
 
   /** Whether the particles are simulated and drawn. While false nothing advances. Default true. */
@@ -202,6 +206,7 @@ export class WindParticlePrimitive {
     key.heightCount = this.field.grid.heights.length;
     key.integrator = this.opts.integrator;
     key.verticalMotion = withW;
+    key.evenDensity = this.opts.densityRelaxationS > 0;
     this.passes.ensure(context, this.textures, key);
     if (this.rampDirty) {
       this.draw.setColorRamp(context, this.opts.colorRamp);
@@ -217,6 +222,11 @@ export class WindParticlePrimitive {
     if (step.dtS <= 0 && !this.needsReset) return;
     this.fillStepParameters(fs, step);
     const draws = this.frameCommand.draws;
+    if (this.shaderKey.evenDensity) {
+      Cartesian4.clone(this.passes.params.spawnRectDeg, this.density.spawnRectDeg);
+      draws.push(...this.density.queue(fs.context, textures, this.opts.particleCount));
+      this.passes.params.density = this.density.texture;
+    }
     draws.push(this.passes.queueStep(textures));
     this.trailElapsedS += step.dtS;
     const interval = this.opts.trailIntervalS;
@@ -243,6 +253,8 @@ export class WindParticlePrimitive {
     p.lifetimeRangeS.x = opts.lifetimeRangeS[0];
     p.lifetimeRangeS.y = opts.lifetimeRangeS[1];
     p.dropChance = 1 - Math.exp((-opts.dropRatePerHour * step.dtS) / 3600);
+    DensityPass.sharesInto(opts.particleCount, p.densityShares);
+    p.densityRatePerS = opts.densityRelaxationS > 0 ? 1 / opts.densityRelaxationS : 0;
     boundsInto(u.bounds, p.boundsDeg);
     spawnRectangleInto(fs, u.bounds, p.spawnRectDeg);
     p.periodic = u.bounds.east - u.bounds.west >= 359.999 ? 1 : 0;
@@ -342,6 +354,7 @@ export class WindParticlePrimitive {
 
   private freeTextures(): void {
     this.passes.forgetTextures();
+    this.density.forgetTextures();
     this.draw.forgetTextures();
     this.textures?.destroy();
     this.textures = undefined;
@@ -352,6 +365,7 @@ export class WindParticlePrimitive {
     this.freeTextures();
     this.passes.destroy();
     this.draw.destroy();
+    this.density.destroy();
     this.fusion?.release();
     this.fusion = undefined;
     this.rampDirty = true;

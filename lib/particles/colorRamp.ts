@@ -1,10 +1,23 @@
 import { Color, DeveloperError } from "cesium";
 import { formatUnits } from "../legend/formatUnits";
 import { drawTickLabels } from "../legend/tickLabels";
+import { floatDefine } from "../shaders/floatDefine";
 import type { SpeedColorStop } from "./particleOptions";
 
 /** Texels of the ramp texture the draw pass reads (speed → colour). */
 export const RAMP_TEXELS = 256;
+
+/**
+ * The share of a particle's lifetime over which it fades in at birth and out before death (color.chunk.glsl), so
+ * births and deaths do not blink; a crowded particle is shed by shortening its life to start this fade now
+ * (update.frag.glsl). A define of the programs that colour or age particles.
+ */
+export const LIFE_FADE_FRACTION = 0.1;
+
+/** {@link LIFE_FADE_FRACTION} as a shader define. */
+export function lifeFadeDefine(): string {
+  return floatDefine("LIFE_FADE_FRACTION", LIFE_FADE_FRACTION);
+}
 
 const scratchColor = new Color();
 

@@ -51,6 +51,7 @@ export interface WindParticleOptions {
   readonly maximumStepS?: number;
   readonly lifetimeRangeS?: readonly [number, number];
   readonly dropRatePerHour?: number;
+  readonly densityRelaxationS?: number;
   readonly levels?: readonly number[];
   readonly verticalMotion?: boolean;
   readonly heightExaggeration?: number;
@@ -174,6 +175,14 @@ export const PARTICLE_OPTIONS: OptionTable<ResolvedParticleOptions, number> = Ob
   lifetimeRangeS: lifetimeOption,
   /** Chance per simulated hour (0 … 3600) that a particle is respawned before its lifetime ends (breaks up clumps). */
   dropRatePerHour: numberOption(0.05, 0, 3600),
+  /**
+   * Where particles crowd (where the flow converges, as the surface inflow into a typhoon's eye), the surplus fades
+   * out and respawns where particles are sparse, within about this many simulated seconds (0 … 10⁷; 0 turns it off,
+   * and particles then gather where the air converges). Cells are an 8 × 8 grid over the view; a cell is crowded
+   * above an even share plus twice its Poisson noise. Costs a pass over at most 16,384 particles per step; turning
+   * it on or off rebuilds the update shader (docs/particles.md).
+   */
+  densityRelaxationS: numberOption(900, 0, 1e7),
   /** Height levels particles start on: 1 to 16 indices into `field.grid.heights`, spread evenly over the particles. */
   levels: levelsOption,
   /** Integrate the field's vertical wind `w` (m/s) where it has one; otherwise particles keep their height. */

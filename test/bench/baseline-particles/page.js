@@ -272,6 +272,7 @@ export async function runTracking(spec) {
         speedFactor: 0,
         lifetimeRangeS: [1e9, 1e9],
         dropRatePerHour: 0,
+        densityRelaxationS: 0,
         maximumStepS: 1e5,
         trailLength: 2,
         levels: [0],

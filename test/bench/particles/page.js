@@ -31,8 +31,16 @@ export async function runParticleCosts(spec) {
     const particles = viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, ...config }));
     // The simulation's share: the same primitive with its draw never queued (its private queueDraw, benchmark only).
     if (simulationOnly) particles.queueDraw = () => {};
+    // Warmed up until the trail is full (a point a step: the clock's 300 s exceed trailIntervalS), so what is timed
+    // is the steady state, every stored point drawn.
     const firstStep = particles.stepCount;
-    for (let i = 0; i < 300 && particles.stepCount < firstStep + 3; i++) {
+    const warmupSteps = (config.trailLength ?? 12) + 3;
+    for (let i = 0; i < 300 + warmupSteps && particles.stepCount < firstStep + warmupSteps; i++) {
+      render();
+      await new Promise((resolve) => setTimeout(resolve, 5));
+    }
+    // Every tile of the clock's time steps in before the timed frames (which never yield to arriving tiles).
+    for (let i = 0; i < 100 && !field.tilesLoaded; i++) {
       render();
       await new Promise((resolve) => setTimeout(resolve, 5));
     }

@@ -137,7 +137,7 @@ function screenCounts(viewer, snapshot, exaggeration, cells) {
  * outer winds seen from above (about 500 km across), `frames` frames of 1,000 simulated s, particles drawn
  * (ribbons), with the default lifetimes (2 to 6 h, in which a particle crosses much of the view).
  */
-export async function runScreenDensity({ manifestUrl, frames, count }) {
+export async function runScreenDensity({ manifestUrl, frames, count, options = {} }) {
   const { viewer, field } = await makeViewer(
     manifestUrl,
     { longitude: 114.5, latitude: 21.5, height: 5.0e5, pitch: -90 },
@@ -151,6 +151,7 @@ export async function runScreenDensity({ manifestUrl, frames, count }) {
     speedFactor: 30000,
     trailLength: 2,
     wallClockMs: () => wallMs,
+    ...options,
   });
   viewer.scene.primitives.add(particles);
   await start(viewer, particles);

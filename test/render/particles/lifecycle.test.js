@@ -47,29 +47,45 @@ test("density stays even: after 2000 steps every one of 4 × 4 domain cells hold
   expect(spread(result.last.ratios)).toBeLessThan(0.3);
 });
 
-test("in a view of part of the domain the particles stay on screen after 1000 frames, and calm air keeps its share", async () => {
+test("in a view of part of the domain the particles stay on screen after 1000 frames, evenly spread", async () => {
   const count = 2048;
   const result = await inPage("runScreenDensity", { frames: 1000, count });
-  expect(result.problems).toEqual([]);
-  expect(result.glError).toBe(0);
-  expect(result.steps).toBeGreaterThanOrEqual(1000);
-  const { first, last } = result;
-  const mean = last.onScreen / last.counts.length;
-  const sparsest = Math.min(...last.counts) / mean;
-  console.log(
-    `screen density: on screen ${first.onScreen} → ${last.onScreen} of ${count}; coefficient of variation over 4 × 4 ` +
-      `cells ${first.cv.toFixed(3)} → ${last.cv.toFixed(3)}; sparsest cell ${sparsest.toFixed(2)} × the mean; ` +
-      `counts at the end ${last.counts.join(" ")}`,
-  );
-  expect(last.alive).toBeGreaterThan(0.99 * count);
+  // The same run without shedding crowded particles (densityRelaxationS 0): they gather where the air converges.
+  const gathered = await inPage("runScreenDensity", { frames: 1000, count, options: { densityRelaxationS: 0 } });
+  for (const run of [result, gathered]) {
+    expect(run.problems).toEqual([]);
+    expect(run.glError).toBe(0);
+    expect(run.steps).toBeGreaterThanOrEqual(1000);
+    expect(run.last.alive).toBeGreaterThan(0.99 * count);
+  }
+  const describe = ({ first, last }) => {
+    const mean = last.onScreen / last.counts.length;
+    return {
+      onScreen: last.onScreen,
+      cv: last.cv,
+      sparsest: Math.min(...last.counts) / mean,
+      densest: Math.max(...last.counts) / mean,
+      text:
+        `on screen ${first.onScreen} → ${last.onScreen} of ${count}; coefficient of variation over 4 × 4 cells ` +
+        `${first.cv.toFixed(3)} → ${last.cv.toFixed(3)}; cells ${(Math.min(...last.counts) / mean).toFixed(2)}–` +
+        `${(Math.max(...last.counts) / mean).toFixed(2)} × the mean; counts at the end ${last.counts.join(" ")}`,
+    };
+  };
+  const even = describe(result);
+  const off = describe(gathered);
+  console.log(`screen density: ${even.text}\nwithout densityRelaxationS: ${off.text}`);
   // Particles that leave the view respawn in it: 2011 of 2048 were on screen at the end, 1962 without that
   // respawn (the rest lie in the view's longitude-latitude rectangle, beyond the screen's corners).
-  expect(last.onScreen).toBeGreaterThan(0.97 * count);
-  // Slow winds do not empty the screen: the sparsest cell (weak outer winds) held 0.71 of the mean.
-  expect(sparsest).toBeGreaterThan(0.5);
-  // The eye's cell holds 2.5 times the mean: the surface inflow converges there (coefficient of variation 0.42
-  // against 0.10 at the start). Clumping past that, into one cell, would pass 1.
-  expect(last.cv).toBeLessThan(0.6);
+  expect(even.onScreen).toBeGreaterThan(0.97 * count);
+  // Even: the coefficient of variation was 0.14 (Poisson noise alone, 128 a cell: 0.09; at the start 0.10), every
+  // cell within 0.84–1.40 of the mean. Without shedding the eye's cell held 2.5 times the mean (the surface inflow
+  // converges there; 0.42), so these bounds fail there.
+  expect(even.cv).toBeLessThan(0.2);
+  expect(even.sparsest).toBeGreaterThan(0.7);
+  expect(even.densest).toBeLessThan(1.6);
+  expect(off.cv).toBeGreaterThan(0.3);
+  // Slow winds do not empty the screen even then: the sparsest cell (weak outer winds) held 0.71 of the mean.
+  expect(off.sparsest).toBeGreaterThan(0.5);
 });
 
 test("100 create/render/destroy cycles leave no WebGL object behind", async () => {
@@ -103,6 +119,7 @@ test("run-time option changes rebuild only what depends on them", async () => {
     },
     { levels: [1, 2] },
     { integrator: "euler" },
+    { densityRelaxationS: 0 },
     { smoothTrails: true },
     { trailStyle: "head" },
     { trailStyle: "ribbon" },
@@ -119,6 +136,8 @@ test("run-time option changes rebuild only what depends on them", async () => {
   // One shader each; new textures only where the state's size changes (6 state, 1 trail and the ribbon's 1
   // placement texture).
   expect([byName.integrator.programs, byName.integrator.textures]).toEqual([1, 0]);
+  // Shedding crowded particles off: the update shader without it; the density pass's target is kept.
+  expect([byName.densityRelaxationS.programs, byName.densityRelaxationS.textures]).toEqual([1, 0]);
   expect([byName.smoothTrails.programs, byName.smoothTrails.textures]).toEqual([1, 0]);
   // Heads alone and back: one new shader, then the ribbon's again (cached); the state and trail textures are
   // kept, and the ribbon's placement texture, freed for heads, is made again.

@@ -28,6 +28,8 @@ export async function runTracking(spec) {
     speedFactor: 0,
     lifetimeRangeS: [1e9, 1e9],
     dropRatePerHour: 0,
+    // Placed in rings, they crowd some cells: none is shed in a test of where particles go.
+    densityRelaxationS: 0,
     maximumStepS: 1e5,
     trailLength: 2,
     levels: spec.levels ?? [0],

@@ -56,8 +56,8 @@ test("the pass runs when an input changed and not again until one does", () => {
     change();
     expect([what, runs(), runs()]).toEqual([what, true, false]);
   }
-  // The origin's two float32 halves add up to it exactly (Cesium's EncodedCartesian3).
-  const { high, low } = placement.encodedOrigin;
+  // The origin's two float32 halves add up to it exactly.
+  const { originHigh: high, originLow: low } = placement;
   expect([high.x + low.x, high.y + low.y, high.z + low.z]).toEqual([1, 2, 3]);
   // New textures: the next frame places again.
   placement.invalidate();
