@@ -199,7 +199,7 @@ export const PARTICLE_OPTIONS: OptionTable<ResolvedParticleOptions, number> = Ob
   seed: integerOption(1, 0, 2 ** 24 - 1),
   /**
    * "ribbon" (head and trail, one triangle strip per particle) or "head" (heads alone, one point sprite per
-   * particle: from half to a fifth of the ribbon's cost at the shortest trail, docs/performance.md). Rebuilds the draw
+   * particle: 0.6 to 0.4 of the ribbon's cost at the shortest trail, docs/performance.md). Rebuilds the draw
    * shader; the trail ring buffer is kept, so switching back shows the trails at once.
    */
   trailStyle: enumOption<ParticleTrailStyle>("ribbon", PARTICLE_TRAIL_STYLES),
