@@ -76,9 +76,10 @@ function createDensityProgram(context: Context) {
  * crowd (`densityRelaxationS`). A clear and one draw of points; 8 × 8 texels.
  */
 export class DensityPass {
-  readonly spawnRectDeg = new Cartesian4();
   private readonly clearCommand: ClearCommandType;
   private readonly drawCommand: DrawCommandType;
+  /** The clear and the draw, in the order they run. */
+  private readonly commands: readonly [ClearCommandType, DrawCommandType];
   private readonly programs = new ProgramCache(createDensityProgram);
   private countTexture: TextureType | undefined;
   private framebuffer: FramebufferType | undefined;
@@ -87,7 +88,8 @@ export class DensityPass {
   private textures: ParticleTextures | undefined;
   private stride = 1;
 
-  constructor(owner: unknown) {
+  /** `spawnRectDeg`: the update pass's spawn rectangle (west, south, east, north degrees), read when the pass runs. */
+  constructor(owner: unknown, spawnRectDeg: Cartesian4) {
     this.clearCommand = new ClearCommand({ color: new Color(0, 0, 0, 0), owner });
     this.drawCommand = new DrawCommand({
       owner,
@@ -97,9 +99,10 @@ export class DensityPass {
         u_state: () => this.textures?.stateRead.state,
         u_textureWidth: () => this.textures?.width ?? 1,
         u_sampleStride: () => this.stride,
-        u_spawnRectDeg: () => this.spawnRectDeg,
+        u_spawnRectDeg: () => spawnRectDeg,
       },
     });
+    this.commands = [this.clearCommand, this.drawCommand];
   }
 
   /** The per-cell counts of the last pass (undefined before the first). */
@@ -123,7 +126,7 @@ export class DensityPass {
    * run before the step's update pass. Performance: allocates the 8 × 8 target, 64 KiB of vertices and the program
    * on first use only.
    */
-  queue(context: Context, textures: ParticleTextures, count: number): [ClearCommandType, DrawCommandType] {
+  queue(context: Context, textures: ParticleTextures, count: number): readonly [ClearCommandType, DrawCommandType] {
     this.textures = textures;
     this.ensure(context);
     this.stride = densitySampleStride(count);
@@ -134,7 +137,7 @@ export class DensityPass {
     draw.framebuffer = this.framebuffer;
     draw.count = densitySampleCount(count);
     this.clearCommand.framebuffer = this.framebuffer;
-    return [this.clearCommand, draw];
+    return this.commands;
   }
 
   private ensure(context: Context): void {

@@ -177,12 +177,7 @@ export class ParticleDraw {
   readonly params = new DrawParameters();
   readonly command: DrawCommandType;
   private readonly programs = new ProgramCache(createDrawProgram);
-  private readonly key: DrawShaderKey = {
-    style: "ribbon",
-    trailLength: 0,
-    smooth: false,
-    logDepth: false,
-  };
+  private readonly key: DrawShaderKey = { style: "ribbon", trailLength: 0, smooth: false, logDepth: false };
   /** The ribbon's placement pass; made for the first ribbon, freed when the style changes to heads. */
   private placement: RibbonPlacement | undefined;
   /** Counts colour-ramp uploads (the placement writes colours). */

@@ -117,7 +117,6 @@ export class RibbonPlacement {
   private renderState: RenderStateType | undefined;
   private readonly seen = new Float64Array(INPUT_COUNT).fill(Number.NaN);
   private readonly now = new Float64Array(INPUT_COUNT);
-  private readonly textureSize = new Cartesian2();
 
   constructor(
     owner: unknown,
@@ -138,7 +137,7 @@ export class RibbonPlacement {
         u_opacity: () => inputs.opacity,
         u_heightMap: () => inputs.heightMap,
         u_mapProjection: () => inputs.mapProjection,
-        u_textureHeight: () => this.textureSize.y,
+        u_textureHeight: () => t()?.height ?? 1,
         u_headSlot: () => inputs.headSlot,
         u_origin: () => this.origin,
       },
@@ -157,19 +156,15 @@ export class RibbonPlacement {
    */
   ensure(context: Context, textures: ParticleTextures): void {
     const built = this.layoutBuilt;
+    const { width, height, trailLength } = textures;
     if (
       built === undefined ||
-      this.textureSize.x !== textures.width ||
-      this.textureSize.y !== textures.height ||
-      built.trailLength !== textures.trailLength
+      built.trailLength !== trailLength ||
+      built.width !== width ||
+      built.height !== built.blocks * height
     ) {
       this.freeTarget();
-      const layout = placementLayout(
-        textures.width,
-        textures.height,
-        textures.trailLength,
-        ContextLimits.maximumTextureSize,
-      );
+      const layout = placementLayout(width, height, trailLength, ContextLimits.maximumTextureSize);
       this.placedTexture = new Texture({
         context,
         width: layout.width,
@@ -181,10 +176,8 @@ export class RibbonPlacement {
       });
       this.framebuffer = new Framebuffer({ context, colorTextures: [this.placedTexture], destroyAttachments: false });
       this.renderState = renderStateFromCache({ viewport: new BoundingRectangle(0, 0, layout.width, layout.height) });
-      this.textureSize.x = textures.width;
-      this.textureSize.y = textures.height;
       this.layoutBuilt = layout;
-      this.seen.fill(Number.NaN);
+      this.invalidate();
     }
     const layout = this.layoutBuilt!;
     this.key.trailLength = layout.trailLength;

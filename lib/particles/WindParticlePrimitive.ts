@@ -1,4 +1,4 @@
-import { Cartesian4, DeveloperError, RuntimeError } from "cesium";
+import { DeveloperError, RuntimeError } from "cesium";
 import { assertCapabilities } from "../cesium/capabilities";
 import { createOncePerFrameCommand } from "../cesium/commands";
 import { isContextLost, readFloatTexture } from "../cesium/gl";
@@ -98,7 +98,7 @@ export class WindParticlePrimitive {
     this.explicitFusion = options.fusionGroup;
     this.passes = new SimulationPasses(this);
     this.draw = new ParticleDraw(this);
-    this.density = new DensityPass(this);
+    this.density = new DensityPass(this, this.passes.params.spawnRectDeg);
   }
 
   /** Whether the particles are simulated and drawn. While false nothing advances. Default true. */
@@ -168,10 +168,10 @@ export class WindParticlePrimitive {
       // requestRenderMode nothing else would render again when the field's tiles arrive, so ask for frames.
       this.clock.restart();
       this.wantsFrames = true;
-      fs.afterRender.push(this.requestNextFrame);
       // While u and v change time steps a frame or more apart (each keeps its last pair until its next one is
-      // in), the particles stay on screen where they are.
+      // in), the particles stay on screen where they are (submitFrame asks for the next frame too).
       if (this.textures !== undefined && this.wind.u !== undefined) this.submitFrame(fs, this.textures);
+      else fs.afterRender.push(this.requestNextFrame);
       return;
     }
     const textures = this.ensureResources(context, withW);
@@ -223,7 +223,6 @@ export class WindParticlePrimitive {
     this.fillStepParameters(fs, step);
     const draws = this.frameCommand.draws;
     if (this.shaderKey.evenDensity) {
-      Cartesian4.clone(this.passes.params.spawnRectDeg, this.density.spawnRectDeg);
       draws.push(...this.density.queue(fs.context, textures, this.opts.particleCount));
       this.passes.params.density = this.density.texture;
     }
