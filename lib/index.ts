@@ -12,6 +12,7 @@ export type {
   TyphoonFieldError,
   TyphoonFieldTileError,
   TyphoonFieldContextLostError,
+  TyphoonFieldGpuLimitError,
   TyphoonFieldOptions,
   VolumeBounds,
   VolumeTextures,

@@ -7,13 +7,15 @@
 // are in pixels: the sides are offset in window space, after projection, across the trail's window direction.
 // Every position comes placed in world space by the placement pass (place.frag.glsl): a vertex fetches two or
 // four points and its particle's colour, and converts nothing.
-// Needs defined before it: TRAIL_LENGTH (stored points), SUBDIVISIONS (strip points per trail segment: 1, or
-// more with SMOOTH_TRAILS, which follows piecewise quadratic Bezier curves through the points, Eq. 11); and the
-// chunks placement.chunk.glsl and particle.chunk.glsl.
-// Strip point i: 0 is the particle, i >= 1 lies on segment s = (i - 1) / SUBDIVISIONS (from polyline point s to
-// s + 1) at t = i / SUBDIVISIONS - s in (0, 1]. Points not drawn (of an earlier life of the particle, or of a
-// particle not drawn) end the strip: the first such point collapses onto the last drawn one and the rest onto one
-// point outside the clip volume, so their triangles have no area.
+// Needs defined before it: TRAIL_LENGTH (stored points), POINT_STRIDE and DRAWN_SEGMENTS (the trail's level of
+// detail, lib/particles/trailDetail.ts: drawn segment s joins the stored points s * POINT_STRIDE and
+// (s + 1) * POINT_STRIDE, the last one ending at the oldest point; DRAWN_SEGMENTS of them), SUBDIVISIONS (strip
+// points per drawn segment: 1, or more with SMOOTH_TRAILS, which follows piecewise quadratic Bezier curves through
+// the points, Eq. 11); and the chunks placement.chunk.glsl and particle.chunk.glsl.
+// Strip point i: 0 is the particle, i >= 1 lies on drawn segment s = (i - 1) / SUBDIVISIONS at
+// t = i / SUBDIVISIONS - s in (0, 1]. Points not drawn (of an earlier life of the particle, or of a particle not
+// drawn) end the strip: the first such point collapses onto the last drawn one and the rest onto one point outside
+// the clip volume, so their triangles have no area.
 // Drawn by the fusion step into the shared framebuffer (lib/fusion/): with LOG_DEPTH defined it writes Cesium's
 // log depth itself (czm_vertexLogDepth here, czm_writeLogDepth in the fragment stage), as no derived command runs.
 
@@ -34,6 +36,11 @@ vec3 originFromEye;
 
 vec4 placedPoint(int block) {
   return texelFetch(u_placed, placedTexel(particleTexel, block, int(u_textureHeight)), 0);
+}
+
+// Point k of the drawn polyline: 0 the particle, k >= 1 stored point k * POINT_STRIDE (the oldest at most).
+vec4 polylinePoint(int k) {
+  return placedPoint(min(k * POINT_STRIDE, TRAIL_LENGTH));
 }
 
 vec4 clipOfPlaced(vec3 placed) {
@@ -70,8 +77,8 @@ int stripPoint(int strip, out vec3 at, out vec3 forward) {
     return head.w > 0.5 ? POINT_DRAWN : POINT_CULLED;
   }
   int segment = (strip - 1) / SUBDIVISIONS;
-  vec4 start = placedPoint(segment);
-  vec4 end = placedPoint(segment + 1);
+  vec4 start = polylinePoint(segment);
+  vec4 end = polylinePoint(segment + 1);
   bool startDrawn = start.w > 0.5;
   if (!startDrawn || end.w < 0.5) {
     at = start.xyz;
@@ -80,9 +87,9 @@ int stripPoint(int strip, out vec3 at, out vec3 forward) {
   }
 #ifdef SMOOTH_TRAILS
   // Missing neighbours are reflected, so the curve ends exactly at the end points.
-  vec4 before = segment == 0 ? vec4(0.0) : placedPoint(segment - 1);
+  vec4 before = segment == 0 ? vec4(0.0) : polylinePoint(segment - 1);
   vec3 beforeAt = before.w > 0.5 ? before.xyz : 2.0 * start.xyz - end.xyz;
-  vec4 after = segment + 1 >= TRAIL_LENGTH ? vec4(0.0) : placedPoint(segment + 2);
+  vec4 after = segment + 1 >= DRAWN_SEGMENTS ? vec4(0.0) : polylinePoint(segment + 2);
   vec3 afterAt = after.w > 0.5 ? after.xyz : 2.0 * end.xyz - start.xyz;
   float t = float(strip - segment * SUBDIVISIONS) / float(SUBDIVISIONS);
   at = curveAt(beforeAt, start.xyz, end.xyz, afterAt, t);
@@ -131,7 +138,7 @@ void drawRibbon() {
   }
   // Older points are more transparent: opacity falls linearly to 0 at the oldest stored point.
   vec4 color = placedPoint(COLOR_BLOCK);
-  float age = float(strip) / float(TRAIL_LENGTH * SUBDIVISIONS);
+  float age = float(strip) / float(DRAWN_SEGMENTS * SUBDIVISIONS);
   v_color = vec4(color.rgb, color.a * (1.0 - age));
 }
 

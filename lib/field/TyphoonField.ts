@@ -1,6 +1,6 @@
 import decodeWorkerSource from "worker-source:../data/decodeWorker";
 import { TileDecoder } from "../data/tileDecoder";
-import { DeveloperError, Event, RuntimeError } from "cesium";
+import { DeveloperError, Event } from "cesium";
 import { assertCapabilities } from "../cesium/capabilities";
 import { ContextLimits } from "../cesium/renderer";
 import type { Context } from "../cesium/types";
@@ -58,6 +58,7 @@ export class TyphoonField {
    */
   readonly errorEvent = new Event<(error: TyphoonFieldError) => void>();
   private contextLostReported = false;
+  private levelTooLargeReported = false;
   /** The validated manifest. */
   readonly manifest: Manifest;
 
@@ -211,7 +212,8 @@ export class TyphoonField {
    *
    * @param frameState - Cesium's frame state, or any `{ context, camera? }`; without a camera the finest level
    *   that fits the budget and all its tiles are used.
-   * @returns undefined until a first complete pair is on the GPU (or when `timeMode` "hide" hides `time`); then the
+   * @returns undefined until a first complete pair is on the GPU (or when `timeMode` "hide" hides `time`, or when
+   *   even level 0 does not fit the GPU budget: reported once on {@link errorEvent}, kind "gpu-limit"); then the
    *   newest complete pair, keeping the last one while a newer one streams in. The object is reused per variable:
    *   read it before the next call. Performance: no allocation once the textures exist; uploads arriving tiles.
    */
@@ -239,6 +241,10 @@ export class TyphoonField {
       this.options.preferFloatTextures,
     ));
     const level = this.viewLevel(frameState, format);
+    if (level === undefined) {
+      this.reportLevelTooLarge();
+      return undefined;
+    }
     const needed = this.markNeededTiles(frameState, level);
     const { index0, index1 } = scratchBracket;
     const entry0 = this.textures.update(context, format, v, index0, level, needed);
@@ -297,15 +303,18 @@ export class TyphoonField {
     return undefined;
   }
 
-  /** The level the view's screen-space error asks for, made coarser until the resident textures fit the budget. */
-  private viewLevel(view: FieldView, format: TextureFormat): number {
+  /**
+   * The level the view's screen-space error asks for, made coarser until the resident textures fit the budget;
+   * undefined when even level 0 does not.
+   */
+  private viewLevel(view: FieldView, format: TextureFormat): number | undefined {
     const finest = this.manifest.tiles.levels.length - 1;
     const metresPerPixel = metresPerPixelOf(view, this.grid.heights[this.grid.heights.length - 1]);
     const wanted =
       metresPerPixel === undefined
         ? finest
         : selectLevel(this.manifest, metresPerPixel, this.options.maximumScreenSpaceError);
-    const level = fitLevelToBudget(
+    return fitLevelToBudget(
       this.manifest,
       wanted,
       format.bytesPerSample,
@@ -313,13 +322,18 @@ export class TyphoonField {
       this.options.gpuMemoryBudgetBytes,
       ContextLimits.maximum3DTextureSize,
     );
-    if (level === undefined) {
-      throw new RuntimeError(
-        `TyphoonField: even level 0 of this tile set does not fit gpuMemoryBudgetBytes (${this.options.gpuMemoryBudgetBytes}) ` +
-          `× ${FIELD_DEFAULTS.residentVolumeCount} volumes or the maximum 3D texture size (${ContextLimits.maximum3DTextureSize}).`,
-      );
-    }
-    return level;
+  }
+
+  /** Reports once that no level fits (the primitives then draw nothing rather than throw out of their update()). */
+  private reportLevelTooLarge(): void {
+    if (this.levelTooLargeReported) return;
+    this.levelTooLargeReported = true;
+    this.reportGpuLimit(
+      "TyphoonField",
+      `TyphoonField: even level 0 of this tile set does not fit gpuMemoryBudgetBytes (${this.options.gpuMemoryBudgetBytes}) ` +
+        `× ${FIELD_DEFAULTS.residentVolumeCount} volumes or the maximum 3D texture size (${ContextLimits.maximum3DTextureSize}); ` +
+        "nothing of it is drawn. Raise gpuMemoryBudgetBytes or build coarser tiles.",
+    );
   }
 
   private markNeededTiles(view: FieldView, level: number): Uint8Array {
@@ -395,6 +409,14 @@ export class TyphoonField {
         `${primitive}: the WebGL context was lost (GPU reset or reclaimed by the browser); the typhoon layers stopped ` +
         "drawing. Reload the page, or create a new Viewer and new primitives, to draw them again.",
     });
+  }
+
+  /**
+   * Called by a primitive whose options need more than this GPU allows: raises a "gpu-limit" error on
+   * {@link errorEvent} with `message` (the primitive reports each problem once and draws nothing meanwhile).
+   */
+  reportGpuLimit(primitive: string, message: string): void {
+    this.report({ kind: "gpu-limit", primitive, message });
   }
 
   private report(error: TyphoonFieldError): void {

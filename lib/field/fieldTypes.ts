@@ -79,7 +79,7 @@ export interface VolumeTextures {
 }
 
 /** What `errorEvent` reports: a tile that failed every retry, or the WebGL context lost. */
-export type TyphoonFieldError = TyphoonFieldTileError | TyphoonFieldContextLostError;
+export type TyphoonFieldError = TyphoonFieldTileError | TyphoonFieldContextLostError | TyphoonFieldGpuLimitError;
 
 /** A tile that failed every retry. The field keeps showing the last good data. */
 export interface TyphoonFieldTileError {
@@ -102,5 +102,19 @@ export interface TyphoonFieldContextLostError {
   readonly kind: "context-lost";
   readonly message: string;
   /** The primitive that noticed first. */
+  readonly primitive: string;
+}
+
+/**
+ * More was asked of this GPU than it allows, and what needs it draws nothing, without throwing, until it fits (the
+ * message says what to change): a primitive's options past the maximum texture size (`primitive`
+ * "WindParticlePrimitive": a million particles with long trails), or the field's own level 0 past
+ * `gpuMemoryBudgetBytes` or the maximum 3D texture size (`primitive` "TyphoonField", reported once). Reported once
+ * per primitive and problem.
+ */
+export interface TyphoonFieldGpuLimitError {
+  readonly kind: "gpu-limit";
+  readonly message: string;
+  /** The primitive that hit the limit. */
   readonly primitive: string;
 }

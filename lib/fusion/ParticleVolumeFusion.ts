@@ -3,8 +3,9 @@
  * shared depth framebuffer and, once per frame, one step in the pass after the
  * opaque primitives that runs, in every frustum the layers reach:
  *
- *   1. the scene's depth (globe, 3D Tiles, models, entities) is copied twice:
- *      into the shared framebuffer, whose colours are cleared, and beside it;
+ *   1. the scene's depth (globe, 3D Tiles, models, entities) is copied into
+ *      the shared framebuffer, whose colours are cleared, and, for the
+ *      volumes, beside it;
  *   2. every particle layer draws colour and depth into the shared framebuffer,
  *      depth-tested against the copy, so opaque things hide particles behind them;
  *   3. each fused volume marches its rays up to the scene's depth and composites
@@ -181,7 +182,8 @@ export class ParticleVolumeFusion {
     this.clearCommand.framebuffer = framebuffer;
     this.clearCommand.execute(context, passState);
     copySceneDepth(context, passState, framebuffer);
-    copySceneDepth(context, passState, this.target.sceneDepthFramebuffer!);
+    // The scene's depth alone is read by the volumes' rays only: a frame without one does not copy it.
+    if (this.volumes.length > 0) copySceneDepth(context, passState, this.target.sceneDepthFramebuffer!);
     for (const draw of this.particleDraws) {
       draw.framebuffer = framebuffer;
       executeDraw(draw, context, passState);

@@ -56,16 +56,17 @@ import { lifeFadeDefine, RAMP_TEXELS, rampToRgba } from "./colorRamp";
 import type { ParticleTrailStyle, SpeedColorStop } from "./particleOptions";
 import type { ParticleTextures } from "./ParticleTextures";
 import { placementDefines, RibbonPlacement } from "./RibbonPlacement";
+import { drawnSegments } from "./trailDetail";
 
 /** Strip points per trail segment with Bézier smoothing on. */
 export const SMOOTH_SUBDIVISIONS = 4;
 
 /**
  * Vertices of one particle's triangle strip: the head's tip, then two per strip point (the particle and
- * `subdivisions` points per stored trail point).
+ * `subdivisions` points per drawn segment, a segment joining every `stride`-th stored trail point).
  */
-export function ribbonVertexCount(trailLength: number, subdivisions: number): number {
-  return 1 + 2 * (1 + trailLength * subdivisions);
+export function ribbonVertexCount(trailLength: number, subdivisions: number, stride = 1): number {
+  return 1 + 2 * (1 + drawnSegments(trailLength, stride) * subdivisions);
 }
 
 /** Most particles per instance: SwiftShader's cost per instance is then a small share of the draw. */
@@ -107,7 +108,8 @@ export function batchTriangleIndices(particles: number, particleVertices: number
 
 /** Vertices per particle for a style: the ribbon's strip, or a head's one point. */
 function particleVerticesOf(key: DrawShaderKey): number {
-  return key.style === "head" ? 1 : ribbonVertexCount(key.trailLength, key.smooth ? SMOOTH_SUBDIVISIONS : 1);
+  if (key.style === "head") return 1;
+  return ribbonVertexCount(key.trailLength, key.smooth ? SMOOTH_SUBDIVISIONS : 1, key.pointStride);
 }
 
 /** What changes the draw shader's text. */
@@ -116,6 +118,8 @@ interface DrawShaderKey {
   style: ParticleTrailStyle;
   /** Points stored per particle. */
   trailLength: number;
+  /** Every how many stored points the ribbon draws one (lib/particles/trailDetail.ts); 1 for heads. */
+  pointStride: number;
   /** Bézier-smoothed trails ({@link SMOOTH_SUBDIVISIONS} strip points per segment) or straight ones. */
   smooth: boolean;
   /** The scene's logarithmic depth buffer: the draw writes log depth itself. */
@@ -138,7 +142,12 @@ function createDrawProgram(context: Context, key: DrawShaderKey) {
   if (heads) {
     vertexDefines.push(...ellipsoidDefines(), lifeFadeDefine());
   } else {
-    vertexDefines.push(...placementDefines(key.trailLength), `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`);
+    vertexDefines.push(
+      ...placementDefines(key.trailLength),
+      `SUBDIVISIONS ${key.smooth ? SMOOTH_SUBDIVISIONS : 1}`,
+      `POINT_STRIDE ${key.pointStride}`,
+      `DRAWN_SEGMENTS ${drawnSegments(key.trailLength, key.pointStride)}`,
+    );
     if (key.smooth) vertexDefines.push("SMOOTH_TRAILS");
   }
   const fragmentDefines = heads ? [...depthDefines, "POINT_HEADS"] : depthDefines;
@@ -177,7 +186,13 @@ export class ParticleDraw {
   readonly params = new DrawParameters();
   readonly command: DrawCommandType;
   private readonly programs = new ProgramCache(createDrawProgram);
-  private readonly key: DrawShaderKey = { style: "ribbon", trailLength: 0, smooth: false, logDepth: false };
+  private readonly key: DrawShaderKey = {
+    style: "ribbon",
+    trailLength: 0,
+    pointStride: 1,
+    smooth: false,
+    logDepth: false,
+  };
   /** The ribbon's placement pass; made for the first ribbon, freed when the style changes to heads. */
   private placement: RibbonPlacement | undefined;
   /** Counts colour-ramp uploads (the placement writes colours). */
@@ -254,10 +269,11 @@ export class ParticleDraw {
   }
 
   /**
-   * Makes the command ready to draw `count` particles from `textures` in `style`, and returns the ribbon's
+   * Makes the command ready to draw `count` particles from `textures` in `style` (ribbons drawing every
+   * `pointStride`-th stored point), and returns the ribbon's
    * placement pass when it must run first this frame (undefined otherwise: heads, nothing changed since it last
    * ran, or the particles outside the view in 3D, where it runs once they are back).
-   * Performance: compiles the draw shader only when the style, trail length, smoothing or log depth changed;
+   * Performance: compiles the draw shader only when the style, trail length, stride, smoothing or log depth changed;
    * otherwise sets a few fields and compares the placement's inputs.
    */
   prepare(
@@ -266,6 +282,7 @@ export class ParticleDraw {
     count: number,
     style: ParticleTrailStyle,
     smooth: boolean,
+    pointStride: number,
     bounds: VolumeBounds,
   ): DrawCommandType | undefined {
     const { context, mode, mapProjection } = frameState;
@@ -276,6 +293,7 @@ export class ParticleDraw {
     const key = this.key;
     key.style = style;
     key.trailLength = textures.trailLength;
+    key.pointStride = heads ? 1 : pointStride;
     key.smooth = smooth;
     key.logDepth = frameState.useLogDepth;
     const program = this.programs.get(context, key);

@@ -58,6 +58,24 @@ export function particleTextureSize(count: number): { width: number; height: num
 }
 
 /**
+ * Why `count` particles with `trailLength` stored points do not fit textures of at most `maximumTextureSize`
+ * texels a side (the trail ring buffer stacks `trailLength` blocks in y), or undefined when they fit.
+ */
+export function trailTextureProblem(
+  count: number,
+  trailLength: number,
+  maximumTextureSize: number,
+): string | undefined {
+  const { width, height } = particleTextureSize(count);
+  if (width <= maximumTextureSize && height * trailLength <= maximumTextureSize) return undefined;
+  return (
+    `WindParticlePrimitive: ${count} particles with trailLength ${trailLength} need a ${width} × ` +
+    `${height * trailLength} trail texture, over this GPU's maximum texture size ${maximumTextureSize}; use fewer ` +
+    "particles or a shorter trail."
+  );
+}
+
+/**
  * The particle state on the GPU: two {@link StateSet}s read and written in turn (swapped in {@link swap} only),
  * and the trail ring buffer, `trailLength` blocks of the particle texture's size stacked in y.
  */
@@ -74,19 +92,15 @@ export class ParticleTextures {
   private destroyed = false;
 
   /**
-   * @throws RuntimeError when float render targets are missing or the textures exceed the maximum texture size.
+   * @throws RuntimeError when float render targets are missing or the textures exceed the maximum texture size
+   * ({@link trailTextureProblem}, which the primitive checks first).
    * Performance: allocates 6 + 1 float textures of 16 bytes per particle (the trail: 16 × trailLength).
    */
   constructor(context: Context, count: number, trailLength: number) {
     if (!context.colorBufferFloat) throw new RuntimeError(COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE);
+    const problem = trailTextureProblem(count, trailLength, ContextLimits.maximumTextureSize);
+    if (problem !== undefined) throw new RuntimeError(problem);
     const { width, height } = particleTextureSize(count);
-    const limit = ContextLimits.maximumTextureSize;
-    if (width > limit || height * trailLength > limit) {
-      throw new RuntimeError(
-        `WindParticlePrimitive: ${count} particles with trailLength ${trailLength} need a ${width} × ${height * trailLength} ` +
-          `trail texture, over this GPU's maximum texture size ${limit}; use fewer particles or a shorter trail.`,
-      );
-    }
     this.width = width;
     this.height = height;
     this.trailLength = trailLength;

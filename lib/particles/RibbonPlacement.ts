@@ -43,8 +43,28 @@ export interface PlacementLayout {
 }
 
 /**
+ * Why the placement for particle textures of `width` × `height` texels and `trailLength` stored points does not fit
+ * textures of at most `maximumTextureSize` texels a side, or undefined when it fits (at a million particles, trails
+ * over 13 points do not on a GPU of 16,384).
+ */
+export function placementProblem(
+  width: number,
+  height: number,
+  trailLength: number,
+  maximumTextureSize: number,
+): string | undefined {
+  const blocks = trailLength + 3;
+  if (width <= maximumTextureSize && blocks * height <= maximumTextureSize) return undefined;
+  return (
+    `WindParticlePrimitive: the ribbon's ${blocks} blocks of ${width} × ${height} texels (trailLength ` +
+    `${trailLength} + 3) need a texture ${blocks * height} texels high, over this GPU's maximum texture size ` +
+    `${maximumTextureSize}; use fewer particles, a shorter trail or trailStyle "head".`
+  );
+}
+
+/**
  * The layout for particle textures of `width` × `height` texels and `trailLength` stored points.
- * @throws RuntimeError when it passes `maximumTextureSize` (at a million particles, trails over 13 points).
+ * @throws RuntimeError when it passes `maximumTextureSize` ({@link placementProblem}, which the primitive checks first).
  */
 export function placementLayout(
   width: number,
@@ -52,14 +72,9 @@ export function placementLayout(
   trailLength: number,
   maximumTextureSize: number,
 ): PlacementLayout {
+  const problem = placementProblem(width, height, trailLength, maximumTextureSize);
+  if (problem !== undefined) throw new RuntimeError(problem);
   const blocks = trailLength + 3;
-  if (blocks * height > maximumTextureSize) {
-    throw new RuntimeError(
-      `WindParticlePrimitive: the ribbon's ${blocks} blocks of ${width} × ${height} texels (trailLength ` +
-        `${trailLength} + 3) need a texture ${blocks * height} texels high, over this GPU's maximum texture size ` +
-        `${maximumTextureSize}; use fewer particles, a shorter trail or trailStyle "head".`,
-    );
-  }
   return { trailLength, blocks, width, height: blocks * height };
 }
 

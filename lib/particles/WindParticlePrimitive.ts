@@ -1,19 +1,29 @@
-import { DeveloperError, RuntimeError } from "cesium";
+import { DeveloperError, RuntimeError, SceneMode } from "cesium";
 import { assertCapabilities } from "../cesium/capabilities";
 import { createOncePerFrameCommand } from "../cesium/commands";
+import { ContextLimits } from "../cesium/renderer";
 import { isContextLost, readFloatTexture } from "../cesium/gl";
 import type { Context, FrameState } from "../cesium/types";
 import { drawnHeightMap } from "../geometry/drawnHeight";
 import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 import { toTimeMs } from "../field/fieldTime";
+import type { VolumeBounds } from "../field/fieldTypes";
+import { metresPerPixelOf } from "../field/viewMetrics";
 import type { TyphoonField } from "../field/TyphoonField";
 import { boundsInto, frameWindInto, spawnRectangleInto, windVariablesOf, type FrameWind } from "./fieldWind";
 import { resolveOptions, type ResolvedParticleOptions, type WindParticleOptions } from "./particleOptions";
 import { DensityPass } from "./DensityPass";
 import { ParticleDraw } from "./ParticleDraw";
-import { COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE, ParticleTextures } from "./ParticleTextures";
+import {
+  COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE,
+  ParticleTextures,
+  particleTextureSize,
+  trailTextureProblem,
+} from "./ParticleTextures";
+import { placementProblem } from "./RibbonPlacement";
 import { SimulationClock, type FrameStep } from "./simulationClock";
 import { SimulationPasses, type UpdateShaderKey } from "./SimulationPasses";
+import { fastestDrawnSpeedMps, mapStretch, trailPointStride } from "./trailDetail";
 
 const WHO = "WindParticlePrimitive";
 
@@ -46,8 +56,8 @@ export interface ParticleSnapshot {
  * Performance: per frame one update pass (one texel per particle, see docs/particles.md for the texture fetches
  * of each integrator), a trail copy every `trailIntervalS`, for ribbons a placement pass after each step (one
  * texel per particle and trail point: positions converted once, not by every vertex), and one instanced draw:
- * count strips of 3 + 2 × trailLength vertices (2 × 4 per stored point with `smoothTrails`), or count point
- * sprites with `trailStyle: "head"`. No allocation per frame.
+ * count strips of 3 + 2 × trailLength vertices (2 × 4 per stored point with `smoothTrails`; fewer where the trails are
+ * short on screen, `trailDetailPx`), or count point sprites with `trailStyle: "head"`. No allocation per frame.
  */
 export class WindParticlePrimitive {
   /** The field the particles move through. */
@@ -73,6 +83,16 @@ export class WindParticlePrimitive {
   private rampDirty = true;
   private trailElapsedS = 0;
   private headSlot = 0;
+  /** Simulated seconds between the last two stored trail points (0 before the first). */
+  private pointSpacingS = 0;
+  /** Every how many stored points the ribbon draws one (trailDetailPx). */
+  private pointStride = 1;
+  /** The GPU-limit problem last reported (undefined while the options fit). */
+  private reportedProblem: string | undefined;
+  /** The options {@link overGpuLimit} last checked (setOptions replaces the object). */
+  private limitCheckedFor: ResolvedParticleOptions | undefined;
+  /** The fastest horizontal wind of the field, m/s (for the ribbon's level of detail). */
+  private readonly fastestWindMps: number;
   /** True while the particles move or wait for the field's first textures: frames are wanted. */
   private wantsFrames = false;
   private readonly requestNextFrame = (): boolean => this.wantsFrames && this.opts.requestRenderWhileAnimating;
@@ -91,6 +111,7 @@ export class WindParticlePrimitive {
     }
     this.field = options.field;
     this.names = windVariablesOf(options.field);
+    this.fastestWindMps = fastestDrawnSpeedMps(options.field.variables, this.names, undefined);
     this.opts = resolveOptions(options, options.field.grid.heights.length);
     if (options.fusionGroup !== undefined && !(options.fusionGroup instanceof ParticleVolumeFusion)) {
       throw new DeveloperError("WindParticlePrimitive: options.fusionGroup must be a ParticleVolumeFusion.");
@@ -118,6 +139,14 @@ export class WindParticlePrimitive {
   /** Steps simulated so far (0 until the field's first textures arrive). */
   get stepCount(): number {
     return this.stepCounter;
+  }
+
+  /**
+   * Every how many stored trail points the ribbon drew one in the last frame (1: every point; more where the
+   * trails are short on screen, `trailDetailPx`).
+   */
+  get drawnPointStride(): number {
+    return this.pointStride;
   }
 
   /**
@@ -155,6 +184,7 @@ export class WindParticlePrimitive {
       return;
     }
     if (this.context !== context) this.checkContext(context);
+    if (this.overGpuLimit()) return;
     const withW = this.opts.verticalMotion && this.names.w !== undefined;
     const timeMs = toTimeMs(fs.time, "frameState.time");
     const step = this.clock.advance(fs.frameNumber, timeMs, this.opts.wallClockMs(), this.opts);
@@ -187,12 +217,32 @@ export class WindParticlePrimitive {
     if (this.wantsFrames && this.opts.requestRenderWhileAnimating) fs.afterRender.push(this.requestNextFrame);
   }
 
+  /**
+   * True when the options need textures past this GPU's maximum size: then nothing is drawn or stepped, and the
+   * problem goes once to the field's errorEvent (kind "gpu-limit") instead of an exception out of update().
+   */
+  private overGpuLimit(): boolean {
+    if (this.limitCheckedFor === this.opts) return this.reportedProblem !== undefined;
+    this.limitCheckedFor = this.opts;
+    const { particleCount, trailLength, trailStyle } = this.opts;
+    const limit = ContextLimits.maximumTextureSize;
+    const { width, height } = particleTextureSize(particleCount);
+    const problem =
+      trailTextureProblem(particleCount, trailLength, limit) ??
+      (trailStyle === "ribbon" ? placementProblem(width, height, trailLength, limit) : undefined);
+    if (problem !== undefined && problem !== this.reportedProblem) this.field.reportGpuLimit(WHO, problem);
+    this.reportedProblem = problem;
+    return problem !== undefined;
+  }
+
   /** Once per context: the capabilities, then the context's fusion group (a new context frees the old one's GPU side). */
   private checkContext(context: Context): void {
     assertCapabilities(context, WHO);
     if (!context.colorBufferFloat) throw new RuntimeError(COLOR_BUFFER_FLOAT_REQUIRED_MESSAGE);
     if (this.context !== undefined) this.releaseGpu();
     this.context = context;
+    // Another GPU, other limits.
+    this.limitCheckedFor = undefined;
     this.fusion = this.explicitFusion ?? ParticleVolumeFusion.forContext(context);
     this.fusion.retain();
   }
@@ -230,6 +280,7 @@ export class WindParticlePrimitive {
     this.trailElapsedS += step.dtS;
     const interval = this.opts.trailIntervalS;
     if (this.needsReset || this.trailElapsedS >= interval) {
+      this.pointSpacingS = Math.max(interval, step.dtS);
       this.trailElapsedS = this.needsReset || this.trailElapsedS >= 2 * interval ? 0 : this.trailElapsedS - interval;
       this.headSlot = (this.headSlot + 1) % textures.trailLength;
       draws.push(this.passes.queueTrail(textures, this.headSlot));
@@ -286,16 +337,35 @@ export class WindParticlePrimitive {
     );
     d.headSlot = this.headSlot;
     const { opts } = this;
+    const bounds = this.wind.u!.bounds;
+    this.pointStride = this.strideFor(fs, bounds, textures.trailLength);
     const placement = this.draw.prepare(
       fs,
       textures,
       opts.particleCount,
       opts.trailStyle,
       opts.smoothTrails,
-      this.wind.u!.bounds,
+      this.pointStride,
+      bounds,
     );
     if (placement !== undefined) this.frameCommand.draws.push(placement);
     this.fusion!.submitParticles(fs, this.draw.command, this.draw.boundingVolume);
+  }
+
+  /**
+   * The ribbon's stride for this view (lib/particles/trailDetail.ts): the drawn length of one stored segment at the
+   * fastest wind, with the pixel size at the highest drawn height (the nearest particles to a camera above them)
+   * and, on the map, its largest stretch over the domain.
+   */
+  private strideFor(fs: FrameState, bounds: VolumeBounds, trailLength: number): number {
+    const map = this.draw.params.heightMap;
+    const metresPerPixel = metresPerPixelOf(fs, bounds.maximumHeightM * map.x + map.y);
+    if (metresPerPixel === undefined) return 1;
+    const withW = this.opts.verticalMotion && this.names.w !== undefined;
+    const speed = withW ? fastestDrawnSpeedMps(this.field.variables, this.names, map.x) : this.fastestWindMps;
+    const stretch = mapStretch(fs.mode !== SceneMode.SCENE3D, Math.max(Math.abs(bounds.south), Math.abs(bounds.north)));
+    const segmentPx = (speed * this.pointSpacingS * stretch) / metresPerPixel;
+    return trailPointStride(this.pointStride, segmentPx, this.opts.trailDetailPx, trailLength);
   }
 
   /**

@@ -60,6 +60,7 @@ export interface WindParticleOptions {
   readonly trailStyle?: ParticleTrailStyle;
   readonly trailLength?: number;
   readonly trailIntervalS?: number;
+  readonly trailDetailPx?: number;
   readonly widthPx?: number;
   readonly headLengthPx?: number;
   readonly smoothTrails?: boolean;
@@ -207,6 +208,14 @@ export const PARTICLE_OPTIONS: OptionTable<ResolvedParticleOptions, number> = Ob
   trailLength: integerOption(12, PARTICLE_LIMITS.minimumTrailLength, PARTICLE_LIMITS.maximumTrailLength),
   /** Simulated seconds between stored trail points (0 … 10⁶), so a trail's length does not depend on the frame rate. */
   trailIntervalS: numberOption(120, 0, 1e6),
+  /**
+   * The ribbon's level of detail, drawing-buffer pixels (0 … 256; 0 draws every stored point): where stored points
+   * lie closer on screen than this at the field's fastest wind (zoomed out), every 2nd, 4th, … 32nd point is drawn
+   * instead, so no drawn segment of any particle is longer than this and the vertex work follows the trail's
+   * length on screen (lib/particles/trailDetail.ts, docs/particles.md). A change of stride compiles the ribbon
+   * shader for it once.
+   */
+  trailDetailPx: numberOption(3, 0, 256),
   /** Trail width, CSS pixels (0 … 256; times the device pixel ratio on the canvas). */
   widthPx: numberOption(1.5, 0, 256),
   /** Length of the head (an arrow's tip ahead of the particle, its base 2 × widthPx wide), CSS pixels (0 … 256). */

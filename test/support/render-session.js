@@ -42,6 +42,7 @@ export async function openSession() {
         return {
           image: decodeDataUrl(result.png),
           loadFrames: result.loadFrames,
+          report: result.report,
           problems: [...problems, ...result.webglErrors],
         };
       } finally {

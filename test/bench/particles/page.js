@@ -27,7 +27,10 @@ export async function runParticleCosts(spec) {
   render();
   const empty = await timer.median(render, spec.repeats);
   const results = [];
-  for (const { simulationOnly, ...config } of spec.configs) {
+  for (const { simulationOnly, cameraHeightM, ...config } of spec.configs) {
+    // A configuration may look from its own height (the trail's level of detail follows it); the empty frame is
+    // the same on this black, globe-less scene.
+    setView(viewer, { ...spec.camera, height: cameraHeightM ?? spec.camera.height });
     const particles = viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, ...config }));
     // The simulation's share: the same primitive with its draw never queued (its private queueDraw, benchmark only).
     if (simulationOnly) particles.queueDraw = () => {};
@@ -46,7 +49,8 @@ export async function runParticleCosts(spec) {
     }
     const cost = await timer.median(render, spec.repeats);
     results.push({
-      config: { ...config, simulationOnly: Boolean(simulationOnly) },
+      config: { ...config, simulationOnly: Boolean(simulationOnly), cameraHeightM },
+      drawnPointStride: particles.drawnPointStride,
       ...overEmpty(cost, empty),
     });
     viewer.scene.primitives.remove(particles);

@@ -36,6 +36,8 @@ const TYPHOON_STEPS_S = quick ? [300, 1800] : [60, 300, 900, 1800, 3600];
 const COUNTS = quick ? [1024, 16384] : [1024, 4096, 16384, 65536, 262144];
 // Each count also for heads alone and for the simulation alone (the draw not queued), with the default integrator.
 const STYLES = [{ trailStyle: "head" }, { simulationOnly: true }];
+/** Camera heights of the trail level-of-detail series, m: the cost series' own view and two farther ones. */
+const LOD_HEIGHTS_M = [3_500_000, 7_000_000, 14_000_000];
 // 1M particles (the library's limit) take seconds a frame in software: measured for the default integrator only,
 // in a page of its own so that no single page call nears the browser protocol's timeout.
 const MILLION = quick
@@ -181,6 +183,18 @@ async function costs() {
     ...[4, 8, 16, 32].flatMap((trailLength) =>
       [false, true].map((smoothTrails) => ({ particleCount: 4096, integrator: "rk2", trailLength, smoothTrails })),
     ),
+    // The trail's level of detail: 32 points from farther away, drawing every n-th point (trailDetailPx 3, the
+    // default) against every point (0).
+    ...LOD_HEIGHTS_M.flatMap((cameraHeightM) =>
+      [3, 0].map((trailDetailPx) => ({
+        particleCount: 4096,
+        integrator: "rk2",
+        trailLength: 32,
+        smoothTrails: false,
+        trailDetailPx,
+        cameraHeightM,
+      })),
+    ),
   ];
   /** @param {object[]} list @param {number} repeats */
   const run = (list, repeats) =>
@@ -305,6 +319,9 @@ writeFileSync(
     logY: true,
   }),
 );
+const lodRows = cost.results.filter((/** @type {any} */ r) => r.config.cameraHeightM !== undefined);
+const lodCost = (/** @type {number} */ height, /** @type {number} */ detail) =>
+  lodRows.find((/** @type {any} */ r) => r.config.cameraHeightM === height && r.config.trailDetailPx === detail);
 const lines = [
   "# Particles: cost and accuracy",
   "",
@@ -345,12 +362,30 @@ const lines = [
   "",
   "| particles | integrator | drawn | trail | smooth | cost ms | µs per particle |",
   "| --- | --- | --- | --- | --- | --- | --- |",
-  ...cost.results.map(
-    (/** @type {any} */ r) =>
-      `| ${r.config.particleCount} | ${r.config.integrator} | ` +
-      `${r.config.simulationOnly ? "none" : (r.config.trailStyle ?? "ribbon")} | ${r.config.trailLength} | ` +
-      `${r.config.smoothTrails ? "yes" : "no"} | ${ms(r).toFixed(2)} | ${((1000 * ms(r)) / r.config.particleCount).toFixed(2)} |`,
-  ),
+  ...cost.results
+    .filter((/** @type {any} */ r) => r.config.cameraHeightM === undefined)
+    .map(
+      (/** @type {any} */ r) =>
+        `| ${r.config.particleCount} | ${r.config.integrator} | ` +
+        `${r.config.simulationOnly ? "none" : (r.config.trailStyle ?? "ribbon")} | ${r.config.trailLength} | ` +
+        `${r.config.smoothTrails ? "yes" : "no"} | ${ms(r).toFixed(2)} | ${((1000 * ms(r)) / r.config.particleCount).toFixed(2)} |`,
+    ),
+  "",
+  "## The trail's level of detail",
+  "",
+  "4,096 particles, rk2, 32 stored points, looking down from farther away: `trailDetailPx` 3 (the default: every " +
+    "n-th point, so that a drawn segment at the field's fastest wind is at most 3 px) against 0 (every point).",
+  "",
+  "| camera height km | stride drawn | cost ms, every n-th point | cost ms, every point | ratio |",
+  "| --- | --- | --- | --- | --- |",
+  ...LOD_HEIGHTS_M.map((height) => {
+    const lod = lodCost(height, 3);
+    const every = lodCost(height, 0);
+    return (
+      `| ${height / 1000} | ${lod.drawnPointStride} | ${ms(lod).toFixed(1)} | ${ms(every).toFixed(1)} | ` +
+      `${(ms(lod) / ms(every)).toFixed(2)} |`
+    );
+  }),
   "",
 ];
 await writeMarkdown(path.join(OUT, "particles.md"), lines);

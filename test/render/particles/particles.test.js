@@ -73,3 +73,35 @@ test("the map projection shows: the Web Mercator and Geographic 2D goldens diffe
   expect(projections.ok).toBe(false);
   expect(diffImages(read("typhoon-2d"), read("typhoon-top"), DEFAULT_TOLERANCE).ok).toBe(false);
 });
+
+test("zoomed out, the ribbon draws every 4th stored point and looks as the ribbon of every point does", async () => {
+  // From 5,000 km a stored segment (150 s at the field's fastest 53 m/s: 8 km) is 0.48 px: trailDetailPx 3
+  // draws every 4th of the 16 points (segments under 2 px), a fifth of the strip's vertices. The trails' shape on
+  // screen must not change: against the same scene drawing every point, few of the pixels the particles draw
+  // differ: 1.6 % when this test was written, where drawing the first 4 points only (trails a quarter as long)
+  // differs in 4.5 %.
+  const top = cases.find((c) => c.name === "typhoon-top");
+  const far = {
+    ...top.spec,
+    camera: { ...top.spec.camera, height: 5_000_000 },
+    options: {
+      ...top.spec.options,
+      particles: { ...top.spec.options.particles, particleCount: 2000, trailIntervalS: 150, speedFactor: 4500 },
+    },
+  };
+  const withParticles = (particles) => ({
+    ...far,
+    options: { ...far.options, particles: { ...far.options.particles, ...particles } },
+  });
+  const strided = await session.render(far);
+  const every = await session.render(withParticles({ trailDetailPx: 0 }));
+  const hidden = await session.render(withParticles({ show: false }));
+  for (const r of [strided, every, hidden]) expect(r.problems).toEqual([]);
+  expect(strided.report.drawnPointStride).toBe(4);
+  expect(every.report.drawnPointStride).toBe(1);
+  const drawn = diffImages(hidden.image, every.image, DEFAULT_TOLERANCE).diffPixels;
+  const changed = diffImages(strided.image, every.image, DEFAULT_TOLERANCE).diffPixels;
+  console.log(`every 4th point against every point, from 5,000 km: ${changed} of the ${drawn} pixels drawn differ`);
+  expect(drawn).toBeGreaterThan(1000);
+  expect(changed / drawn).toBeLessThan(0.03);
+});

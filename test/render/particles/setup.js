@@ -15,6 +15,7 @@ export async function setup(viewer, CesiumTyphoon, options) {
   return {
     // Hidden particles ask the field for nothing, so there is nothing to wait for.
     field: particles.show ? field : undefined,
+    report: () => ({ drawnPointStride: particles.drawnPointStride }),
     async beforeFrame(frame) {
       // The first frame waits for the field's textures and the particles' first (spawning) step.
       const waiting = frame === 0 && particles.show;

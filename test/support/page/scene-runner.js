@@ -92,6 +92,8 @@ async function runScene(spec) {
     width: canvas.width,
     height: canvas.height,
     loadFrames,
+    // What the setup reports of its primitives after the last frame (a setup's `report()`), for tests to assert on.
+    report: context.report?.(),
     webglErrors: [...webglErrors],
   };
 }

@@ -1,9 +1,11 @@
 // The primitive's contract without a GPU: clear errors for a field without wind, bad options, no WebGL2 and no
-// float render targets; nothing done in pick passes or while hidden; every scene mode takes the 3D path; destroy()
-// is final.
+// float render targets; options past the GPU's texture size reported, not thrown; nothing done in pick passes or
+// while hidden; every scene mode takes the 3D path; destroy() is final.
 import { jest } from "@jest/globals";
 import { DeveloperError, JulianDate, RuntimeError, SceneMode } from "cesium";
+import { ContextLimits } from "../../../../lib/cesium/renderer";
 import type { FrameState } from "../../../../lib/cesium/types";
+import type { TyphoonFieldError } from "../../../../lib/field/fieldTypes";
 import { TyphoonField } from "../../../../lib/field/TyphoonField";
 import { WindParticlePrimitive } from "../../../../lib/particles/WindParticlePrimitive";
 import { goodManifest, response } from "../support/tileSet";
@@ -97,5 +99,48 @@ test("2D, Columbus view and a morph take the 3D path: the context is checked as 
     expect(warn).not.toHaveBeenCalled();
   } finally {
     warn.mockRestore();
+  }
+});
+
+test("options past the GPU's texture size draw nothing, throw nothing, and are reported once on errorEvent", async () => {
+  const field = await fieldWith(["u", "v"]);
+  const errors: TyphoonFieldError[] = [];
+  field.errorEvent.addEventListener((error) => errors.push(error));
+  const limits = ContextLimits as unknown as { _maximumTextureSize: number };
+  const saved = limits._maximumTextureSize;
+  limits._maximumTextureSize = 16384;
+  try {
+    // A million particles: 1,024 rows a block, so a 64-point trail needs 65,536 rows and a ribbon of 14 points 17,408.
+    const particles = new WindParticlePrimitive({ field, particleCount: 1 << 20, trailLength: 64 });
+    const context = { webgl2: true, colorBufferFloat: true };
+    const getVolumeTextures = jest.spyOn(field, "getVolumeTextures");
+    for (let frame = 0; frame < 3; frame++) {
+      const fs = frameState(context);
+      expect(() => particles.update(fs)).not.toThrow();
+      expect(fs.commandList).toEqual([]);
+    }
+    expect(getVolumeTextures).not.toHaveBeenCalled();
+    expect(errors).toHaveLength(1);
+    expect(errors[0]).toMatchObject({ kind: "gpu-limit", primitive: "WindParticlePrimitive" });
+    expect(errors[0].message).toMatch(/1048576 particles with trailLength 64 need a 1024 × 65536 trail texture/);
+    // 14 points fit the trail texture but not the ribbon's placement: a new problem, reported once.
+    particles.setOptions({ trailLength: 14 });
+    particles.update(frameState(context));
+    particles.update(frameState(context));
+    expect(errors).toHaveLength(2);
+    expect(errors[1].message).toMatch(
+      /ribbon's 17 blocks .* use fewer particles, a shorter trail or trailStyle "head"/,
+    );
+    // Heads alone need no placement: the particles go on to ask the field for their wind.
+    particles.setOptions({ trailStyle: "head" });
+    expect(() => particles.update(frameState(context))).not.toThrow();
+    expect(getVolumeTextures).toHaveBeenCalled();
+    // This test's context has no 3D textures (maximum size 0), so no level of the field fits: the field reports
+    // that once, and update() still throws nothing.
+    expect(() => particles.update(frameState(context))).not.toThrow();
+    expect(errors.slice(2)).toEqual([expect.objectContaining({ kind: "gpu-limit", primitive: "TyphoonField" })]);
+    expect(errors[2].message).toMatch(/even level 0 of this tile set does not fit/);
+  } finally {
+    limits._maximumTextureSize = saved;
   }
 });
