@@ -28,6 +28,25 @@ function renderFrame(viewer) {
   checkWebGLErrors(viewer);
 }
 
+/** What each backdrop object's `show` was before the case's frames hid it (restored for the last frame). */
+const backdropShown = new Map();
+
+/**
+ * The frames before a case's last only advance its layers (the particles step, trails fill): the globe, sky box, sky
+ * atmosphere, sun and moon, which keep nothing from frame to frame once the globe has loaded, are hidden in them and
+ * shown as they were for the last frame, the one compared. Half of a 30-frame particle case's time was drawing them.
+ * @param {any} viewer
+ * @param {boolean} shown
+ */
+function showBackdrop(viewer, shown) {
+  const scene = viewer.scene;
+  for (const part of [scene.globe, scene.skyBox, scene.skyAtmosphere, scene.sun, scene.moon]) {
+    if (part === undefined || part === null) continue;
+    if (!backdropShown.has(part)) backdropShown.set(part, part.show);
+    part.show = shown && backdropShown.get(part);
+  }
+}
+
 /**
  * Renders until the globe has loaded with the layers the setup added hidden: those frames only wait for imagery
  * (the fake wall clocks do not advance in them), and drawing a volume and particles in each was most of a case's
@@ -82,8 +101,10 @@ async function runScene(spec) {
 
   const loadFrames = await renderGlobeAlone(viewer);
   if (context.field) await renderUntilFieldLoaded(viewer, context.field, () => renderFrame(viewer));
-  for (let frame = 0; frame < (spec.frames ?? 1); frame++) {
+  const frames = spec.frames ?? 1;
+  for (let frame = 0; frame < frames; frame++) {
     if (context.beforeFrame) await context.beforeFrame(frame);
+    showBackdrop(viewer, frame === frames - 1);
     renderFrame(viewer);
   }
   const canvas = viewer.scene.canvas;
