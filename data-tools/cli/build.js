@@ -4,6 +4,7 @@
 // data-tools/tiles/; this file reads the flags, wires Ctrl-C to an abort, shows
 // progress and prints the one summary line.
 import { stat } from "node:fs/promises";
+import { basename } from "node:path";
 import { UsageError } from "../errors.js";
 import { openField } from "../dataset/field.js";
 import { parseBbox, parseLevels, parseSelect, parseTimeRange, parseVars } from "../dataset/options.js";
@@ -12,6 +13,7 @@ import { detectRoles } from "../readers/roles.js";
 import { writeTileSet } from "../tiles/writer.js";
 import { SHARED_FLAGS, formatHelp, parseArgs } from "./args.js";
 import { createProgress } from "./progress.js";
+import { planTrack } from "../track/track-option.js";
 
 const USAGE = "typhoon-tiles build FILE... --out DIR [options]";
 
@@ -37,6 +39,13 @@ const FLAGS = {
   w: { type: "string", valueName: "NAME", description: "the vertical velocity, m s-1 or omega Pa s-1" },
   speed: { type: "string", valueName: "NAME", description: "the wind speed (default: detected, else hypot(u, v))" },
   z: { type: "string", valueName: "NAME", description: "geopotential or its height, for level heights" },
+  track: {
+    type: "string",
+    valueName: "auto|FILE",
+    description: "the storm's track in the manifest: found in the wind, or a best track (IBTrACS, ATCF, CSV)",
+  },
+  "track-level": { type: "number", valueName: "LEVEL", description: "with --track auto: the level, file units" },
+  "track-storm": { type: "string", valueName: "ID", description: "the storm of an IBTrACS file (SID, NAME:SEASON)" },
 };
 
 /**
@@ -120,6 +129,11 @@ export async function run(argv, overrides = {}) {
   }
   if (positional.length === 0) throw new UsageError(`build: no input file given (usage: ${USAGE})`);
   if (values.out === undefined) throw new UsageError("build: --out DIR is required (the tile set folder to write)");
+  for (const flag of ["track-level", "track-storm"]) {
+    if (values[flag] !== undefined && values.track === undefined) {
+      throw new UsageError(`build: --${flag} goes with --track (auto or a track file)`);
+    }
+  }
   const controller = new AbortController();
   /** @param {string} name */
   const interrupt = (name) => {
@@ -136,6 +150,10 @@ export async function run(argv, overrides = {}) {
   let field;
   try {
     field = await openField(positional, options, deps);
+    const track =
+      values.track === undefined
+        ? undefined
+        : await planTrack({ track: values.track, level: values["track-level"], storm: values["track-storm"] }, field);
     const result = await deps.writeTileSet({
       outDir: values.out,
       force: values.force === true,
@@ -144,9 +162,18 @@ export async function run(argv, overrides = {}) {
       variables: field.variables,
       readSlab: field.readSlab,
       bits,
-      provenance: { ...field.provenance, options: { ...field.provenance.options, bits } },
+      provenance: {
+        ...field.provenance,
+        options: {
+          ...field.provenance.options,
+          bits,
+          ...(values.track === undefined ? {} : { track: values.track === "auto" ? "auto" : basename(values.track) }),
+        },
+      },
       onProgress: progress.update,
       signal: controller.signal,
+      onSlab: track?.onSlab,
+      track: track?.track,
     });
     progress.finish();
     const inputBytes = (await Promise.all(positional.map((path) => deps.fileSize(path)))).reduce((a, b) => a + b, 0);

@@ -28,14 +28,15 @@ export const HEIGHT_SOURCES = ["geopotential", "standard-atmosphere", "height", 
  * @typedef {{ file: string, format: string, variables: string[] }} Source
  * @typedef {{ tool: string, toolVersion: string, created: string, sources: Source[], conversions: string[],
  *   options: Record<string, unknown> }} Provenance
+ * @typedef {import("../track/along-times.js").ManifestTrack} ManifestTrack
  * @typedef {{ format: string, version: number, grid: Grid, times: string[], variables: Record<string, VariableEntry>,
- *   tiles: { url: string, maxColumns: number, levels: Level[] }, provenance: Provenance }} Manifest
+ *   tiles: { url: string, maxColumns: number, levels: Level[] }, provenance: Provenance, track?: ManifestTrack }} Manifest
  */
 
 /**
- * Assembles a manifest with its keys in the documented order.
+ * Assembles a manifest with its keys in the documented order; `track` only where there is one.
  * @param {{ grid: Grid, times: string[], variables: Record<string, VariableEntry>, levels: Level[], maxColumns: number,
- *   provenance: Provenance }} parts
+ *   provenance: Provenance, track?: ManifestTrack }} parts
  * @returns {Manifest}
  */
 export function buildManifest(parts) {
@@ -47,6 +48,7 @@ export function buildManifest(parts) {
     variables: parts.variables,
     tiles: { url: TILE_URL_TEMPLATE, maxColumns: parts.maxColumns, levels: parts.levels },
     provenance: parts.provenance,
+    ...(parts.track === undefined ? {} : { track: parts.track }),
   };
 }
 
@@ -107,6 +109,7 @@ export function validateManifest(json, where) {
   for (const key of ["tool", "toolVersion", "created"]) check.string(provenance[key], `provenance.${key}`);
   check.array(provenance.sources, "provenance.sources");
   check.array(provenance.conversions, "provenance.conversions");
+  if (top.track !== undefined) checkTrack(check, top.track, times.length);
   return /** @type {Manifest} */ (json);
 }
 
@@ -131,6 +134,24 @@ function checkVariable(check, value, timeCount, path) {
     check.number(step.scale, `${path}.quantization[${i}].scale`);
   });
   for (const key of ["maxError", "min", "max"]) check.number(entry[key], `${path}.${key}`);
+}
+
+/**
+ * @param {ReturnType<typeof checker>} check
+ * @param {unknown} value
+ * @param {number} timeCount
+ */
+function checkTrack(check, value, timeCount) {
+  const track = check.object(value, "track");
+  check.string(track.source, "track.source");
+  const points = check.array(track.points, "track.points");
+  if (points.length !== timeCount) check.fail("track.points", `has ${points.length} entries for ${timeCount} times`);
+  points.forEach((point, i) => {
+    if (point === null) return;
+    const p = check.object(point, `track.points[${i}]`);
+    check.number(p.longitude, `track.points[${i}].longitude`);
+    check.number(p.latitude, `track.points[${i}].latitude`);
+  });
 }
 
 /**

@@ -26,6 +26,8 @@ import { checkWriterOptions } from "./writer-options.js";
  *   provenance: { sources: Source[], conversions: string[], options: Record<string, unknown> },
  *   onProgress?: (done: number, total: number) => void,
  *   signal?: AbortSignal,
+ *   onSlab?: (variable: string, timeIndex: number, slab: Float32Array) => void,
+ *   track?: () => import("../track/along-times.js").ManifestTrack | undefined,
  * }} WriteTileSetOptions
  * @typedef {{ manifest: Manifest, outDir: string, tileCount: number, bytesWritten: number,
  *   maxErrors: Record<string, number> }} WriteTileSetResult
@@ -43,7 +45,9 @@ const LAYOUT = { tiles: { url: TILE_URL_TEMPLATE } };
  *   readSlab: async (name, t) => slabs[name][t], bits: 16, provenance: { sources, conversions: [], options: {} } });
  * @param {WriteTileSetOptions} options readSlab returns nx × ny × nz values, index x + nx × (y + ny × z), y from the
  *   south, z from the lowest height, NaN = missing; it is called once per variable and time, in time order.
- *   onProgress is called after each tile with (tiles done, tiles in all). signal aborts between tiles.
+ *   onProgress is called after each tile with (tiles done, tiles in all). signal aborts between tiles. onSlab sees
+ *   each slab as it is read (the track finder of --track auto); track gives the manifest's optional track once every
+ *   slab is written.
  * @returns {Promise<WriteTileSetResult>} maxErrors: per variable, the worst |decoded − exact| over all tiles
  * @throws {import("../errors.js").UsageError} for wrong options or an --out that exists (without force), before any work
  * @throws {DataError} for a slab of the wrong size, all missing, or with infinite values
@@ -79,6 +83,7 @@ async function writeInto(dir, options) {
     for (const variable of variables) {
       options.signal?.throwIfAborted();
       const slab = await options.readSlab(variable.name, timeIndex);
+      options.onSlab?.(variable.name, timeIndex, slab);
       const where = `variable ${variable.name} at time ${times[timeIndex]}`;
       const q = checkedQuantization(slab, grid, bits, sourceFileOf(options, variable.name), where);
       const entry = entries[variable.name];
@@ -96,7 +101,15 @@ async function writeInto(dir, options) {
     }
   }
   const provenance = await provenanceOf(options);
-  const manifest = buildManifest({ grid, times, variables: entries, levels, maxColumns: TILE_MAX_COLUMNS, provenance });
+  const manifest = buildManifest({
+    grid,
+    times,
+    variables: entries,
+    levels,
+    maxColumns: TILE_MAX_COLUMNS,
+    provenance,
+    track: options.track?.(),
+  });
   // Written last: a folder with manifest.json is a complete tile set.
   await sink.save("manifest.json", new TextEncoder().encode(`${JSON.stringify(manifest, null, 2)}\n`), false);
   /** @type {Record<string, number>} */

@@ -9,6 +9,7 @@ import {
   type HeightSource,
   type LevelMeta,
   type Manifest,
+  type ManifestTrack,
   type Provenance,
   type TilesMeta,
   type VariableMeta,
@@ -53,7 +54,7 @@ export function parseManifest(text: string, manifestUrl: string, options: ParseM
   if (!SUPPORTED_TILE_FORMAT_VERSIONS.includes(root.version as number)) {
     read.fail("version", `one this library reads (${SUPPORTED_TILE_FORMAT_VERSIONS.join(", ")})`, root.version);
   }
-  read.keys(root, "the manifest", TOP_LEVEL_KEYS);
+  read.keys(root, "the manifest", TOP_LEVEL_KEYS, ["track"]);
   const grid = readGrid(read, read.object(root.grid, "grid"));
   const times = readTimes(read, root.times);
   const variables = readVariables(read, read.object(root.variables, "variables"), times.length);
@@ -64,7 +65,17 @@ export function parseManifest(text: string, manifestUrl: string, options: ParseM
   }
   checkTileUrlTemplate(tiles.url, manifestUrl, Object.keys(variables), options.allowCrossOriginTiles === true);
   const provenance = readProvenance(read, read.object(root.provenance, "provenance"));
-  return { format: TILE_FORMAT_NAME, version: root.version as number, grid, times, variables, tiles, provenance };
+  const manifest: Manifest = {
+    format: TILE_FORMAT_NAME,
+    version: root.version as number,
+    grid,
+    times,
+    variables,
+    tiles,
+    provenance,
+  };
+  if (root.track === undefined) return manifest;
+  return { ...manifest, track: readTrack(read, read.object(root.track, "track"), times.length) };
 }
 
 /** Tiles of one variable at one time, over all levels. */
@@ -240,6 +251,25 @@ function checkLevelAxis(read: ManifestReader, actual: GridAxis, expected: GridAx
   if (!nearlyEqual(actual.start, expected.start)) {
     read.fail(`${path}.start`, `${expected.start} (from the grid)`, actual.start);
   }
+}
+
+/** The optional track: a source and one point (or null) per time, each inside the world. */
+function readTrack(read: ManifestReader, track: Record<string, unknown>, timeCount: number): ManifestTrack {
+  read.keys(track, "track", ["source", "points"]);
+  const points = read.array(track.points, "track.points", timeCount, timeCount).map((entry, i) => {
+    if (entry === null) return null;
+    const path = `track.points[${i}]`;
+    const point = read.object(entry, path);
+    read.keys(point, path, ["longitude", "latitude"], ["maxWindMps", "pressureHpa", "ringPoints"]);
+    const longitude = read.number(point.longitude, `${path}.longitude`);
+    const latitude = read.number(point.latitude, `${path}.latitude`);
+    if (longitude < -180 || longitude > 540) read.fail(`${path}.longitude`, "degrees in −180 … 540", longitude);
+    if (Math.abs(latitude) > 90) read.fail(`${path}.latitude`, "degrees in −90 … 90", latitude);
+    const optional = (key: "maxWindMps" | "pressureHpa" | "ringPoints") =>
+      point[key] === undefined ? {} : { [key]: read.number(point[key], `${path}.${key}`) };
+    return { longitude, latitude, ...optional("maxWindMps"), ...optional("pressureHpa"), ...optional("ringPoints") };
+  });
+  return { source: read.string(track.source, "track.source"), points };
 }
 
 function readProvenance(read: ManifestReader, provenance: Record<string, unknown>): Provenance {

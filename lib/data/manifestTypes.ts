@@ -114,6 +114,28 @@ export interface Provenance {
   readonly options: Readonly<Record<string, unknown>>;
 }
 
+/** The storm's centre at one time of the tile set (docs/tiles.md, `track`). */
+export interface TrackPoint {
+  /** Degrees east, in the grid's longitude range (may run past 180). */
+  readonly longitude: number;
+  /** Degrees north. */
+  readonly latitude: number;
+  /** The best track's maximum sustained wind, or for a track found in the grid the strongest gridded wind, m/s. */
+  readonly maxWindMps?: number;
+  /** Minimum central pressure, hPa (best tracks that give it). */
+  readonly pressureHpa?: number;
+  /** For a track found in the grid: grid points in the ring of strongest wind it was found around. */
+  readonly ringPoints?: number;
+}
+
+/** The storm's track carried by a tile set (`typhoon-tiles build --track`): one point per time, null where none. */
+export interface ManifestTrack {
+  /** Where it came from: a best-track file and its format, or how it was found in the grid. */
+  readonly source: string;
+  /** One per entry of `times`; null where the storm was not found, or outside the best track's times or the grid. */
+  readonly points: readonly (TrackPoint | null)[];
+}
+
 /** A validated `manifest.json`. */
 export interface Manifest {
   readonly format: typeof TILE_FORMAT_NAME;
@@ -124,6 +146,8 @@ export interface Manifest {
   readonly variables: Readonly<Record<string, VariableMeta>>;
   readonly tiles: TilesMeta;
   readonly provenance: Provenance;
+  /** The storm's track, where the tile set was built with one. */
+  readonly track?: ManifestTrack;
 }
 
 /** Size limits past which a manifest is refused before anything is allocated for it. */

@@ -20,6 +20,21 @@ describe("parseManifest", () => {
     expect(manifest.tiles.levels[0].tilesX).toBe(1);
   });
 
+  test("reads the optional track (one point or null per time) and refuses a malformed one", () => {
+    const track = { source: "hato.csv (CSV)", points: [{ longitude: 114.5, latitude: 21.5, maxWindMps: 46.3 }, null] };
+    const read = parseWith((m) => (m.track = track))();
+    expect(read.track).toEqual(track);
+    expect(parseManifest(JSON.stringify(goodManifest()), URL).track).toBeUndefined();
+    expect(parseWith((m) => (m.track = { ...track, points: [null] }))).toThrow(/track\.points/);
+    expect(parseWith((m) => (m.track = { ...track, points: [{ longitude: 114.5, latitude: 95 }, null] }))).toThrow(
+      /track\.points\[0\]\.latitude/,
+    );
+    expect(
+      parseWith((m) => (m.track = { ...track, points: [{ longitude: 114.5, latitude: 20, eye: 1 }, null] })),
+    ).toThrow(/eye/);
+    expect(parseWith((m) => (m.track = { points: track.points }))).toThrow(/source/);
+  });
+
   test("reads a four-level global pyramid laid out by the contract's formulas", () => {
     const m = globalManifestJson();
     const manifest = parseManifest(JSON.stringify(m), URL);
