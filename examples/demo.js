@@ -1,7 +1,7 @@
 // The full demo: the synthetic Super Typhoon Hato (2017) as a ray-cast volume of wind speed and GPU particles of
 // wind direction, fused, driven by Cesium's clock (the Animation and Timeline widgets play it through the landfall
 // near Zhuhai), with panels for every run-time option, legends, the value under the cursor, the frame time, and
-// the whole view in the URL's hash. `?tiles=URL` shows another tile set.
+// the whole view in the URL's hash, and the storm's track where the tile set carries one. `?tiles=URL` shows another tile set.
 /* global Cesium, CesiumTyphoon */
 import { createOfflineViewer, setView } from "./shared/offline-viewer.js";
 import { showMessage } from "./shared/message.js";
@@ -9,6 +9,7 @@ import { bindControls } from "./panels/controls.js";
 import { volumeControls } from "./panels/volume-panel.js";
 import { particleControls } from "./panels/particle-panel.js";
 import { fusionControls } from "./panels/fusion-panel.js";
+import { trackControls } from "./panels/track-panel.js";
 import { showLegends } from "./panels/legends.js";
 import { showValueUnderCursor } from "./panels/cursor-readout.js";
 import { showFrameTime } from "./panels/frame-time.js";
@@ -58,7 +59,12 @@ async function start() {
   const redrawVolumeLegend = showLegends(layers);
   const writeUrl = keepUrlUpdated(viewer, () => panel.values());
   const panel = bindControls(
-    [...volumeControls(viewer, layers), ...particleControls(layers), ...fusionControls(layers)],
+    [
+      ...volumeControls(viewer, layers),
+      ...particleControls(layers),
+      ...fusionControls(layers),
+      ...trackControls(viewer, field),
+    ],
     saved,
     () => {
       redrawVolumeLegend();

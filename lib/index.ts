@@ -40,6 +40,13 @@ export type {
   VerticalAxis,
 } from "./data/manifestTypes";
 export { TyphoonVolumePrimitive } from "./volume/TyphoonVolumePrimitive";
+export {
+  addStormTrack,
+  intensityClassOf,
+  TRACK_INTENSITY_CLASSES,
+  type StormTrackEntities,
+  type StormTrackOptions,
+} from "./track/StormTrackEntities";
 export { INTERPOLATION_CODES } from "./volume/volumeTypes";
 export { VOLUME_DEFAULTS, VOLUME_OPTIONS } from "./volume/volumeOptions";
 export type { VolumeOptionContext } from "./volume/volumeOptions";

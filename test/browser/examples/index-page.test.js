@@ -73,6 +73,7 @@ function layerState(page) {
       smoothTrails: options.smoothTrails,
       levels: [...options.levels],
       particleExaggeration: options.heightExaggeration,
+      trackShown: window.stormTrack.steps.every((entity) => entity.show) && window.stormTrack.now.show,
     };
   });
 }
@@ -211,6 +212,7 @@ test("every panel drives its primitive property, the URL's hash follows, and ope
     interpolation: "trilinear",
     particleCount: 4096,
     integrator: "rk4",
+    trackShown: true,
   });
 
   const edits = {
@@ -231,6 +233,7 @@ test("every panel drives its primitive property, the URL's hash follows, and ope
     "particle-smoothing": "true",
     "particle-levels": "0,4",
     "fusion-lambda": "0.3",
+    "track-show": "false",
     // Last: a new variable replaces the volume, which must keep every setting above.
     "volume-variable": "u",
   };
@@ -257,6 +260,7 @@ test("every panel drives its primitive property, the URL's hash follows, and ope
     smoothTrails: true,
     levels: [0, 4],
     particleExaggeration: 20,
+    trackShown: false,
   };
   expect(edited).toEqual(expected);
   // Hybrid spacing means nothing for nearest sampling: its slider is disabled.
