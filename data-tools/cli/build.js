@@ -4,7 +4,7 @@
 // data-tools/tiles/; this file reads the flags, wires Ctrl-C to an abort, shows
 // progress and prints the one summary line.
 import { stat } from "node:fs/promises";
-import { basename } from "node:path";
+import { basename, isAbsolute, relative, resolve, sep } from "node:path";
 import { UsageError } from "../errors.js";
 import { openField } from "../dataset/field.js";
 import { parseBbox, parseLevels, parseSelect, parseTimeRange, parseVars } from "../dataset/options.js";
@@ -46,6 +46,12 @@ const FLAGS = {
   },
   "track-level": { type: "number", valueName: "LEVEL", description: "with --track auto: the level, file units" },
   "track-storm": { type: "string", valueName: "ID", description: "the storm of an IBTrACS file (SID, NAME:SEASON)" },
+  provenance: {
+    type: "string",
+    valueName: "names|full",
+    description: "source files in the manifest: relative to here, else the name alone; full: absolute paths",
+    default: "names",
+  },
 };
 
 /**
@@ -87,6 +93,9 @@ export function parseBuildArgs(argv) {
  * @param {Record<string, any>} values
  */
 function fieldOptions(values) {
+  if (values.provenance !== "names" && values.provenance !== "full") {
+    throw new UsageError(`build: --provenance must be names or full, got ${values.provenance}`);
+  }
   if (values.precision !== 8 && values.precision !== 16) {
     throw new UsageError(`build: --precision must be 8 or 16, got ${values.precision}`);
   }
@@ -164,6 +173,10 @@ export async function run(argv, overrides = {}) {
       bits,
       provenance: {
         ...field.provenance,
+        sources: field.provenance.sources.map((source) => ({
+          ...source,
+          file: values.provenance === "full" ? resolve(source.file) : publishedName(source.file),
+        })),
         options: {
           ...field.provenance.options,
           bits,
@@ -186,6 +199,17 @@ export async function run(argv, overrides = {}) {
     deps.signals.off("SIGTERM", onTerm);
     await field?.close();
   }
+}
+
+/**
+ * A source file as a published manifest names it: relative to the working directory where it lies under it, else
+ * its name alone, so that no absolute path of the building machine (a home folder, a user name) goes on the web.
+ * @param {string} file as the user named it
+ */
+export function publishedName(file) {
+  const within = relative(process.cwd(), resolve(file));
+  if (within !== "" && !within.startsWith("..") && !isAbsolute(within)) return within.split(sep).join("/");
+  return basename(file);
 }
 
 /**

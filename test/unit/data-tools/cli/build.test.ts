@@ -1,9 +1,9 @@
 import { EventEmitter } from "node:events";
-import { mkdtemp, rm, stat, writeFile } from "node:fs/promises";
+import { mkdtemp, readFile, rm, stat, writeFile } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { jest } from "@jest/globals";
-import { parseBuildArgs, run } from "../../../../data-tools/cli/build.js";
+import { parseBuildArgs, publishedName, run } from "../../../../data-tools/cli/build.js";
 import { main } from "../../../../data-tools/cli/main.js";
 import { createProgress, formatProgressLine } from "../../../../data-tools/cli/progress.js";
 import { openField } from "../../../../data-tools/dataset/field.js";
@@ -131,7 +131,10 @@ describe("typhoon-tiles build on the NetCDF fixtures", () => {
     const { manifest, cells } = await expectTilesMatchSource(out, field);
     await field.close();
     expect(cells).toBeGreaterThan(0);
-    expect(manifest.provenance.sources.map((source: { file: string }) => source.file)).toEqual(names);
+    // Named relative to the working directory (the repository's root here), never by an absolute path.
+    expect(manifest.provenance.sources.map((source: { file: string }) => source.file)).toEqual(
+      args.filter((arg) => arg.endsWith(".nc")).map((name) => `test/fixtures/${name}`),
+    );
     expect(io.lines[0]).toMatch(/worst quantization error: u .*, v .*, speed /);
   });
 
@@ -159,6 +162,29 @@ describe("typhoon-tiles build on the NetCDF fixtures", () => {
     // Column 8 = 190° E, row 12 = 30° N, level 0 = 850 hPa (lowest), time 1 = 6 h; NCEP packs at 0.01 m/s.
     const value = tile.values[8 + 9 * 12];
     expect(Math.abs(value - windV(6, 850, 30, 190))).toBeLessThan(0.006);
+  });
+});
+
+describe("typhoon-tiles build: provenance names no absolute path of the building machine", () => {
+  test("a file outside the working directory by its name, --provenance full by its absolute path", async () => {
+    const outside = join(scratch, "copied.nc");
+    await writeFile(outside, await readFile(fixture("era5-cds-new.nc")));
+    const named = join(scratch, "provenance-names");
+    await run([outside, "--out", named], quiet());
+    expect((await readManifest(named)).provenance.sources.map((s) => s.file)).toEqual(["copied.nc"]);
+    const full = join(scratch, "provenance-full");
+    await run([outside, "--out", full, "--provenance", "full"], quiet());
+    expect((await readManifest(full)).provenance.sources.map((s) => s.file)).toEqual([outside]);
+    await expect(run([outside, "--out", join(scratch, "x"), "--provenance", "all"], quiet())).rejects.toThrow(
+      /--provenance must be names or full, got all/,
+    );
+  });
+
+  test("publishedName: relative under the working directory, the name alone elsewhere", () => {
+    expect(publishedName(join(process.cwd(), "data", "era5.nc"))).toBe("data/era5.nc");
+    expect(publishedName("data/era5.nc")).toBe("data/era5.nc");
+    expect(publishedName("/home/someone/downloads/era5.nc")).toBe("era5.nc");
+    expect(publishedName("../elsewhere/era5.nc")).toBe("era5.nc");
   });
 });
 
