@@ -163,6 +163,31 @@ export function checkMonotonic(values, file, name) {
 }
 
 /**
+ * A longitude coordinate that is monotonic modulo 360, one contiguous grid stored with one jump of ∓360 (a crop
+ * across the antimeridian in −180…180 storage: 165 … 179.75, −180 … −165, as xarray writes after
+ * `((lon + 180) % 360) − 180`), unwrapped into a monotonic one (165 … 195), in the same storage order; undefined
+ * when there is no such jump, or when the unwrapped values are not evenly spaced (more than one jump, a jump that
+ * skips columns): the coordinate is then checked as it is, and {@link checkMonotonic} refuses it.
+ * @param {ArrayLike<number>} values
+ * @returns {{ values: Float64Array, index: number } | undefined} index: the first value moved by 360
+ */
+export function unwrapLongitude(values) {
+  if (values.length < 3) return undefined;
+  const deltas = Array.from({ length: values.length - 1 }, (_, i) => values[i + 1] - values[i]);
+  const ascending = deltas.filter((d) => d > 0).length >= deltas.length / 2;
+  const breaks = deltas.map((d, i) => ((ascending ? d < 0 : d > 0) ? i : -1)).filter((i) => i >= 0);
+  if (breaks.length !== 1) return undefined;
+  const at = breaks[0];
+  const step = deltas[at === 0 ? 1 : 0];
+  // East of the jump moves by +360 either way: 165 … 195 stored west to east, 195 … 165 east to west.
+  const unwrapped = Float64Array.from(values, (value, i) => (ascending === i > at ? value + 360 : value));
+  const regular = deltas.every(
+    (_, i) => Math.abs(unwrapped[i + 1] - unwrapped[i] - step) <= Math.max(1e-3 * Math.abs(step), 1e-5),
+  );
+  return regular ? { values: unwrapped, index: at + 1 } : undefined;
+}
+
+/**
  * Checks that a horizontal coordinate is monotonic and regularly spaced.
  * @param {ArrayLike<number>} values
  * @param {string} file

@@ -5,7 +5,7 @@
 // contiguous; on a global grid a bbox across the storage seam reads two column
 // ranges that the caller joins.
 import { DataError } from "../errors.js";
-import { checkRegular } from "./coordinates.js";
+import { checkRegular, unwrapLongitude } from "./coordinates.js";
 
 /** @typedef {import("./types.js").RegularAxis} RegularAxis */
 /** @typedef {{ west: number, south: number, east: number, north: number }} Bbox */
@@ -69,7 +69,8 @@ function storageIndex(storageCount, descending, ascendingIndex) {
  * @returns {AxisSelection & { global: boolean }}
  */
 export function selectLongitude(values, bbox, file, name) {
-  const regular = checkRegular(values, file, name);
+  const unwrapped = unwrapLongitude(values);
+  const regular = checkRegular(unwrapped?.values ?? values, file, name);
   const { step, descending } = regular;
   const spanDeg = regular.count * step;
   // A grid that repeats its first column at +360° (0 … 360 inclusive) is global with one duplicate.
@@ -106,6 +107,9 @@ export function selectLongitude(values, bbox, file, name) {
   const start = first + shiftDeg + startIndex * step;
   const end = start + (columns - 1) * step;
   const notes = [];
+  if (unwrapped !== undefined) {
+    notes.push(`unwrapped across the antimeridian (a jump of ∓360° at index ${unwrapped.index})`);
+  }
   if (descending) notes.push("reversed to west→east");
   if (global && (((startIndex % count) + count) % count) + columns > count)
     notes.push("joined across the storage seam");

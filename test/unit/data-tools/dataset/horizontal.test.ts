@@ -50,6 +50,33 @@ describe("longitude", () => {
     expect(Array.from(selection.indices)).toEqual(range(4, 1, 7));
   });
 
+  test("a crop across the antimeridian stored −180..180 (165 … 179.75, −180 … −165) is one contiguous grid", () => {
+    // As xarray writes ((lon + 180) % 360) − 180 on a 0.25° crop from 165° E to 195° E.
+    const stored = range(165, 0.25, 121).map((lon) => (lon >= 180 ? lon - 360 : lon));
+    expect(stored.slice(59, 62)).toEqual([179.75, -180, -179.75]);
+    const selection = selectLongitude(stored, undefined, "crop.nc", "longitude");
+    expect(selection.axis).toEqual({ start: 165, step: 0.25, count: 121 });
+    expect(Array.from(selection.indices)).toEqual(range(0, 1, 121));
+    expect(selection.conversion).toMatch(/unwrapped across the antimeridian \(a jump of ∓360° at index 60\)/);
+    // With a bbox in either representation.
+    const cut = selectLongitude(stored, { west: 178, south: 0, east: -178, north: 30 }, "crop.nc", "longitude");
+    expect(cut.axis).toEqual({ start: 178, step: 0.25, count: 17 });
+    expect(cut.indices[0]).toBe(52);
+    // Stored east to west, the jump is +360.
+    const reversed = selectLongitude([...stored].reverse(), undefined, "crop.nc", "longitude");
+    expect(reversed.axis).toEqual({ start: 165, step: 0.25, count: 121 });
+    expect(reversed.indices[0]).toBe(120);
+  });
+
+  test("a really non-monotonic longitude is still refused: two jumps, or a jump that skips columns", () => {
+    const twoJumps = [170, 175, -180, -175, 170, 175];
+    expect(() => selectLongitude(twoJumps, undefined, "bad.nc", "lon")).toThrow(/is not monotonic/);
+    const gap = [170, 175, -175, -170];
+    expect(() => selectLongitude(gap, undefined, "bad.nc", "lon")).toThrow(
+      /is not monotonic \(at index 2: 175 then -175\)/,
+    );
+  });
+
   test("a grid stored 0 … 360 inclusive is global with the duplicate column left out", () => {
     const selection = selectLongitude(range(0, 90, 5), undefined, "g.nc", "lon");
     expect(selection.global).toBe(true);
