@@ -4,6 +4,7 @@
 import { UsageError } from "../errors.js";
 import { openNetCDF } from "../readers/open.js";
 import { detectRoles } from "../readers/roles.js";
+import { findVariable, verticalKindOf } from "../dataset/coordinates.js";
 import { formatHelp, parseArgs } from "./args.js";
 
 /** @type {Record<string, import("./args.js").FlagSpec>} */
@@ -23,6 +24,8 @@ const USAGE = "typhoon-tiles inspect FILE... [--json]";
  * @property {string | null} standardName
  * @property {string | null} longName
  * @property {import("../readers/roles.js").Role | null} role
+ * @property {string | null} scalarLevel its CF scalar vertical coordinate ("level = 200 millibar"), the level build
+ *   gives a variable without a vertical dimension
  */
 
 /**
@@ -53,21 +56,40 @@ async function inspectFile(path) {
       path,
       format: file.format,
       dimensions: file.dimensions,
-      variables: file.variables.map((variable) => ({
-        name: variable.name,
-        dimensions: variable.dimensions,
-        shape: variable.shape,
-        type: variable.type,
-        units: text(variable.attributes.units),
-        standardName: text(variable.attributes.standard_name),
-        longName: text(variable.attributes.long_name),
-        role: roles[variable.name] ?? null,
-      })),
+      variables: await Promise.all(
+        file.variables.map(async (variable) => ({
+          name: variable.name,
+          dimensions: variable.dimensions,
+          shape: variable.shape,
+          type: variable.type,
+          units: text(variable.attributes.units),
+          standardName: text(variable.attributes.standard_name),
+          longName: text(variable.attributes.long_name),
+          role: roles[variable.name] ?? null,
+          scalarLevel: await scalarLevelOf(file, variable),
+        })),
+      ),
       globalAttributes: file.globalAttributes,
     };
   } finally {
     await file.close();
   }
+}
+
+/**
+ * The CF scalar vertical coordinate named in a variable's `coordinates` attribute, as "name = value units".
+ * @param {import("../readers/types.js").NetCDFFile} file
+ * @param {import("../readers/types.js").Variable} variable
+ */
+async function scalarLevelOf(file, variable) {
+  for (const name of (text(variable.attributes.coordinates) ?? "").split(/\s+/).filter(Boolean)) {
+    const coordinate = findVariable(file, name);
+    const kind = coordinate && coordinate.shape.length === 0 ? verticalKindOf(coordinate) : undefined;
+    if (kind === undefined) continue;
+    const [value] = await file.read(name);
+    return `${name} = ${value} ${kind.units}`.trim();
+  }
+  return null;
 }
 
 /**
@@ -94,7 +116,7 @@ function formatText(inspected) {
     lines.push(`    ${dimension.name} = ${size}`);
   }
   lines.push("  variables:");
-  const rows = [["name(dimensions)", "type", "units", "standard_name", "role"]];
+  const rows = [["name(dimensions)", "type", "units", "standard_name", "role", "level"]];
   for (const variable of inspected.variables) {
     rows.push([
       `${variable.name}(${variable.dimensions.join(", ")})`,
@@ -102,6 +124,7 @@ function formatText(inspected) {
       variable.units ?? "-",
       variable.standardName ?? "-",
       variable.role ?? "-",
+      variable.scalarLevel ?? "",
     ]);
   }
   lines.push(...table(rows).map((line) => `    ${line}`));

@@ -221,6 +221,19 @@ export function checkRegular(values, file, name) {
 }
 
 /**
+ * What a vertical coordinate measures, from its units, or undefined when they are neither a pressure nor a height
+ * (for a CF scalar coordinate, which may as well be a time or a label).
+ * @param {NetCDFVariable} coordinate
+ */
+export function verticalKindOf(coordinate) {
+  const units = textAttribute(coordinate, "units") ?? "";
+  const key = units.toLowerCase().trim();
+  if (PRESSURE_TO_HPA[key] !== undefined) return { kind: "pressure", toHpa: PRESSURE_TO_HPA[key], units };
+  if (HEIGHT_TO_M[key] !== undefined) return { kind: "height", toM: HEIGHT_TO_M[key], units };
+  return undefined;
+}
+
+/**
  * What a vertical coordinate measures, from its units.
  * @param {NetCDFVariable | undefined} coordinate
  * @param {string} file

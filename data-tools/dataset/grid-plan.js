@@ -3,7 +3,14 @@
 // vertical levels, worked out on the u variable and checked against every
 // other variable read (they must share the grid; files are not regridded).
 import { DataError, UsageError } from "../errors.js";
-import { classifyDimension, dimensionLayout, findVariable, textAttribute, verticalKind } from "./coordinates.js";
+import {
+  classifyDimension,
+  dimensionLayout,
+  findVariable,
+  textAttribute,
+  verticalKind,
+  verticalKindOf,
+} from "./coordinates.js";
 import { selectLatitude, selectLongitude } from "./horizontal.js";
 import { readPlannedSlab } from "./slab.js";
 import { cfTimesToMs, selectTimeRange } from "./time.js";
@@ -193,6 +200,59 @@ export async function planGrid(reference, others, geopotential, options) {
 }
 
 /**
+ * A CF scalar coordinate that places a single-level variable vertically: a variable without dimensions, named in
+ * the variable's `coordinates` attribute, whose units are a pressure or a height (NCEP/NCAR's 200 hPa monthly
+ * means: `uwnd:coordinates = "level"`, `level = 200 millibar`). The first such one; undefined without.
+ * @param {Entry} entry
+ */
+async function scalarVerticalCoordinate(entry) {
+  const names = (textAttribute(entry.variable, "coordinates") ?? "").split(/\s+/).filter(Boolean);
+  for (const name of names) {
+    const variable = findVariable(entry.file, name);
+    if (variable === undefined || variable.shape.length !== 0) continue;
+    const kind = verticalKindOf(variable);
+    if (kind === undefined) continue;
+    const [value] = await entry.file.read(name);
+    if (!Number.isFinite(value)) {
+      throw new DataError(entry.file.path, `scalar coordinate "${name}" of "${entry.variable.name}" has no value`);
+    }
+    return { name, value: Number(value), kind };
+  }
+  return undefined;
+}
+
+/**
+ * The one level of a variable on a scalar vertical coordinate: its height from the standard atmosphere (a
+ * pressure; a single-level file has no geopotential on that level) or its value (a height).
+ * @param {{ name: string, value: number, kind: NonNullable<ReturnType<typeof verticalKindOf>> }} scalar
+ * @param {import("./vertical.js").LevelSelection} selection
+ * @param {string} file
+ */
+function scalarLevel(scalar, selection, file) {
+  const { name, value, kind } = scalar;
+  const pressure = kind.kind === "pressure";
+  const heightM = pressure
+    ? pressureToHeightM(value * /** @type {number} */ (kind.toHpa))
+    : value * /** @type {number} */ (kind.toM);
+  const levels = chooseLevels([value], [heightM], selection, file, { name, units: kind.units });
+  return {
+    levels,
+    heights: [heightM],
+    axis: /** @type {Grid["vertical"]} */ ({
+      name,
+      units: kind.units,
+      values: [value],
+      heightSource: pressure ? "standard-atmosphere" : "height",
+    }),
+    pressuresHpa: pressure ? [value * /** @type {number} */ (kind.toHpa)] : undefined,
+    conversions: [
+      `height: the scalar coordinate "${name}" = ${value} ${kind.units}` +
+        (pressure ? `, ${Math.round(heightM)} m in the standard atmosphere` : ""),
+    ],
+  };
+}
+
+/**
  * Heights and the chosen levels.
  * @param {{ name: string, variable: import("./types.js").NetCDFVariable, values: Float64Array } | undefined} axis
  * @param {Entry} reference
@@ -204,6 +264,8 @@ async function planVertical(axis, reference, geopotential, options, readFirstSte
   const file = reference.file.path;
   const selection = { levels: options.levels, maxHeightM: options.maxHeightM };
   if (!axis) {
+    const scalar = await scalarVerticalCoordinate(reference);
+    if (scalar !== undefined) return scalarLevel(scalar, selection, file);
     const heightM = singleLevelHeightM(reference.variable.name);
     const levels = chooseLevels([heightM], [heightM], selection, file, { name: "single level", units: "m" });
     return {

@@ -155,6 +155,19 @@ describe("typhoon-tiles build on the NetCDF fixtures", () => {
     expect([w.role, w.units]).toEqual(["w", "m s-1"]);
   });
 
+  test("ncep-monthly-200hpa.nc: the CF scalar coordinate air_pressure = 200 hPa puts the level at 11.8 km", async () => {
+    const out = join(scratch, "ncep-monthly");
+    await run([fixture("ncep-monthly-200hpa.nc"), "--out", out], quiet());
+    const manifest = await readManifest(out);
+    expect(manifest.grid.vertical).toEqual({
+      name: "level",
+      units: "hPa",
+      values: [200],
+      heightSource: "standard-atmosphere",
+    });
+    expect(Math.abs(manifest.grid.heights[0] - 11_800)).toBeLessThan(100);
+  });
+
   test("uwnd.nc + vwnd.nc across 180°: 190° E is read from the east end of the 0…357.5 grid", async () => {
     const out = join(scratch, "ncep-check");
     await run([fixture("uwnd.nc"), fixture("vwnd.nc"), "--out", out, "--bbox", "170,0,-170,30"], quiet());

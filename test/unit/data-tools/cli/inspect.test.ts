@@ -23,6 +23,12 @@ async function runTool(argv: string[]) {
 }
 
 describe("typhoon-tiles inspect", () => {
+  it("shows the level a CF scalar coordinate gives a variable without a vertical dimension", async () => {
+    const { code, stdout } = await runTool(["inspect", fixture("ncep-monthly-200hpa.nc")]);
+    expect(code).toBe(0);
+    expect(stdout).toMatch(/^ {4}uwnd\(time, lat, lon\)\s+float\s+m\/s\s+eastward_wind\s+u\s+level = 200 hPa$/m);
+  });
+
   it("prints format, dimensions, variables and roles as text", async () => {
     const { code, stdout, stderr } = await runTool(["inspect", fixture("era5-legacy.nc"), fixture("era5-cds-new.nc")]);
     expect(code).toBe(0);
@@ -56,6 +62,7 @@ describe("typhoon-tiles inspect", () => {
       standardName: "eastward_wind",
       longName: "4xDaily U-wind",
       role: "u",
+      scalarLevel: null,
     });
     expect(files[1].variables.find((v: { name: string }) => v.name === "number").role).toBe("ensemble");
   });

@@ -203,3 +203,56 @@ describe("openField: bad input", () => {
     await expect(openField(["era5.nc"], { timeRange }, deps([era5File()]))).rejects.toThrow(/selects no time step/);
   });
 });
+
+describe("openField: a single level on a CF scalar coordinate (NCEP/NCAR's 200 hPa monthly means)", () => {
+  /** uwnd.nc / vwnd.nc as windspharm ships them: (time, lat, lon), `coordinates = "level"`, `level = 200 millibar`. */
+  const monthly = (path: string, name: string, standardName: string, scalar: { units: string; value: number }) =>
+    fakeFile(path, { time: 1, lat: 5, lon: 6 }, [
+      coordinate("time", [HOURS_1800_AUG22], { units: "hours since 1800-1-1 00:00:0.0" }),
+      coordinate("lat", [40, 30, 20, 10, 0], { units: "degrees_north" }),
+      coordinate("lon", [100, 110, 120, 130, 140, 150], { units: "degrees_east" }),
+      {
+        name: "level",
+        dimensions: [],
+        attributes: { units: scalar.units, positive: "down" },
+        values: () => scalar.value,
+      },
+      {
+        name,
+        dimensions: ["time", "lat", "lon"],
+        attributes: { units: "m/s", standard_name: standardName, coordinates: "level" },
+        values: ([, y, x]) => 20 + y + x,
+      },
+    ]);
+  const HOURS_1800_AUG22 = (Date.UTC(2017, 7, 22) - Date.UTC(1800, 0, 1)) / 3_600_000;
+  const pair = (scalar: { units: string; value: number }) => [
+    monthly("uwnd.nc", "uwnd", "eastward_wind", scalar),
+    monthly("vwnd.nc", "vwnd", "northward_wind", scalar),
+  ];
+
+  test("200 hPa goes to 11.8 km (standard atmosphere), not 0 m", async () => {
+    const field = await openField(["uwnd.nc", "vwnd.nc"], {}, deps(pair({ units: "millibar", value: 200 })));
+    expect(field.grid.vertical).toEqual({
+      name: "level",
+      units: "millibar",
+      values: [200],
+      heightSource: "standard-atmosphere",
+    });
+    expect(field.grid.heights[0]).toBeCloseTo(11_784, -1);
+    expect(Math.abs(field.grid.heights[0] - 11_800)).toBeLessThan(100);
+    expect(field.provenance.conversions).toEqual(
+      expect.arrayContaining([
+        'height: the scalar coordinate "level" = 200 millibar, 11784 m in the standard atmosphere',
+      ]),
+    );
+  });
+
+  test("a height scalar coordinate is the level's height; a scalar that is not vertical changes nothing", async () => {
+    const field = await openField(["uwnd.nc", "vwnd.nc"], {}, deps(pair({ units: "km", value: 5 })));
+    expect(field.grid.heights).toEqual([5000]);
+    expect(field.grid.vertical.heightSource).toBe("height");
+    const dated = await openField(["uwnd.nc", "vwnd.nc"], {}, deps(pair({ units: "days", value: 3 })));
+    expect(dated.grid.vertical.heightSource).toBe("single-level");
+    expect(dated.grid.heights).toEqual([0]);
+  });
+});
