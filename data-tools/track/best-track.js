@@ -141,7 +141,7 @@ function byTime(file, rows) {
 function readIbtracs(file, lines, header, storm) {
   const column = (/** @type {string} */ name) => header.indexOf(name);
   const [sid, name, season, time, lat, lon] = ["SID", "NAME", "SEASON", "ISO_TIME", "LAT", "LON"].map(column);
-  if (lat < 0 || lon < 0) throw new DataError(file, "IBTrACS header has no LAT and LON columns");
+  if (lat < 0 || lon < 0 || time < 0) throw new DataError(file, "IBTrACS header has no ISO_TIME, LAT and LON columns");
   const wind = [column("WMO_WIND"), column("USA_WIND")];
   const pressure = [column("WMO_PRES"), column("USA_PRES")];
   /** @type {Map<string, { label: string, rows: { fix: TrackFix, line: number }[] }>} */
@@ -152,7 +152,7 @@ function readIbtracs(file, lines, header, storm) {
     if (line.trim() === "") continue;
     const cells = splitCsv(line);
     // The units row under the header ("Year", "degrees_north", …).
-    if (cells[lat] === "degrees_north" || cells[time] === "") continue;
+    if (n === firstLine + 1 && cells[lat] === "degrees_north") continue;
     const id = cells[sid] ?? "";
     const label = `${id} (${cells[name] ?? ""} ${cells[season] ?? ""})`.replace(/\s+\)/, ")");
     const picked =
@@ -161,9 +161,9 @@ function readIbtracs(file, lines, header, storm) {
       storm.toUpperCase() === `${cells[name] ?? ""}:${cells[season] ?? ""}`.toUpperCase();
     if (!picked) continue;
     const fix = {
-      timeMs: timeAt(file, n + 1, cells[time]),
-      latitudeDeg: numberAt(file, n + 1, cells[lat], "LAT"),
-      longitudeDeg: numberAt(file, n + 1, cells[lon], "LON"),
+      timeMs: timeAt(file, n + 1, cells[time] ?? ""),
+      latitudeDeg: numberAt(file, n + 1, cells[lat] ?? "", "LAT"),
+      longitudeDeg: numberAt(file, n + 1, cells[lon] ?? "", "LON"),
       ...windAndPressure(cells, wind, pressure),
     };
     checkPosition(file, n + 1, fix.latitudeDeg, fix.longitudeDeg);
@@ -227,6 +227,10 @@ function readAtcf(file, lines) {
     storm = `${cells[0]}${cells[1].padStart(2, "0")}`;
     const d = cells[2];
     const timeMs = Date.UTC(+d.slice(0, 4), +d.slice(4, 6) - 1, +d.slice(6, 8), +d.slice(8, 10));
+    // Date.UTC rolls 2017083124 over into September: a date that does not come back as written is malformed.
+    if (new Date(timeMs).toISOString().replace(/[-T:]/g, "").slice(0, 10) !== d) {
+      throw new DataError(file, `line ${n + 1}: "${d}" is not a date and hour YYYYMMDDHH`);
+    }
     const latitudeDeg = hemisphere(file, n + 1, cells[6], "N", "S");
     const longitudeDeg = hemisphere(file, n + 1, cells[7], "E", "W");
     checkPosition(file, n + 1, latitudeDeg, longitudeDeg);

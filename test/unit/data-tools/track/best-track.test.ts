@@ -105,6 +105,9 @@ test("files the reader refuses, each naming the file, and the line where there i
   expect(() => readBestTrack("b.dat", "WP, 15, 2017082300,   , BEST,   0, 215X, 1145E,  90,  956")).toThrow(
     /b\.dat: line 1: position "215X" is not tenths of a degree with N or S/,
   );
+  expect(() => readBestTrack("b.dat", "WP, 15, 2017083124,   , BEST,   0, 215N, 1145E,  90,  956")).toThrow(
+    /b\.dat: line 1: "2017083124" is not a date and hour YYYYMMDDHH/,
+  );
   const twoTechniques = [
     "WP, 15, 2017082300,   , BEST,   0, 215N, 1145E,  90,  956",
     "WP, 15, 2017082300,   , CARQ,   0, 216N, 1144E,  90,  956",
