@@ -75,6 +75,20 @@ export const FLOWS = {
       out[2] = 0;
     },
   },
+  turning: {
+    // Three steps 6 h apart: eastward, northward, westward. A pathline through 12 h crosses the change of time-step
+    // pair at 6 h, where the field's blend moves from steps (0, 1) to (1, 2).
+    grid: { lon: [110, 0.25, 81], lat: [10, 0.25, 81] },
+    heights: [1000],
+    times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z", "2017-08-22T12:00:00Z"],
+    camera: { longitude: 120, latitude: 20, height: 6.0e6 },
+    wind(_lon, _lat, _h, t, out) {
+      const s = Math.min(2, Math.max(0, t / 21600));
+      out[0] = s <= 1 ? 20 * (1 - s) : -20 * (s - 1);
+      out[1] = s <= 1 ? 20 * s : 20 * (2 - s);
+      out[2] = 0;
+    },
+  },
 };
 
 /** The flow's grid as a tile-format grid. */
