@@ -4,7 +4,7 @@
 import { UsageError } from "../errors.js";
 import { openNetCDF } from "../readers/open.js";
 import { detectRoles } from "../readers/roles.js";
-import { findVariable, verticalKindOf } from "../dataset/coordinates.js";
+import { scalarVerticalCoordinateOf } from "../dataset/coordinates.js";
 import { formatHelp, parseArgs } from "./args.js";
 
 /** @type {Record<string, import("./args.js").FlagSpec>} */
@@ -82,14 +82,10 @@ async function inspectFile(path) {
  * @param {import("../readers/types.js").Variable} variable
  */
 async function scalarLevelOf(file, variable) {
-  for (const name of (text(variable.attributes.coordinates) ?? "").split(/\s+/).filter(Boolean)) {
-    const coordinate = findVariable(file, name);
-    const kind = coordinate && coordinate.shape.length === 0 ? verticalKindOf(coordinate) : undefined;
-    if (kind === undefined) continue;
-    const [value] = await file.read(name);
-    return `${name} = ${value} ${kind.units}`.trim();
-  }
-  return null;
+  const scalar = scalarVerticalCoordinateOf(file, variable);
+  if (scalar === undefined) return null;
+  const [value] = await file.read(scalar.name);
+  return `${scalar.name} = ${value} ${scalar.kind.units}`.trim();
 }
 
 /**

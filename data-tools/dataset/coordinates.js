@@ -221,9 +221,14 @@ export function checkRegular(values, file, name) {
 }
 
 /**
+ * @typedef {{ kind: "pressure", toHpa: number, units: string } | { kind: "height", toM: number, units: string }} VerticalKind
+ */
+
+/**
  * What a vertical coordinate measures, from its units, or undefined when they are neither a pressure nor a height
  * (for a CF scalar coordinate, which may as well be a time or a label).
- * @param {NetCDFVariable} coordinate
+ * @param {NetCDFVariable | undefined} coordinate
+ * @returns {VerticalKind | undefined}
  */
 export function verticalKindOf(coordinate) {
   const units = textAttribute(coordinate, "units") ?? "";
@@ -238,15 +243,30 @@ export function verticalKindOf(coordinate) {
  * @param {NetCDFVariable | undefined} coordinate
  * @param {string} file
  * @param {string} name
- * @returns {{ kind: "pressure", toHpa: number, units: string } | { kind: "height", toM: number, units: string }}
+ * @returns {VerticalKind}
  */
 export function verticalKind(coordinate, file, name) {
-  const units = textAttribute(coordinate, "units") ?? "";
-  const key = units.toLowerCase().trim();
-  if (PRESSURE_TO_HPA[key] !== undefined) return { kind: "pressure", toHpa: PRESSURE_TO_HPA[key], units };
-  if (HEIGHT_TO_M[key] !== undefined) return { kind: "height", toM: HEIGHT_TO_M[key], units };
+  const kind = verticalKindOf(coordinate);
+  if (kind !== undefined) return kind;
   throw new DataError(
     file,
-    `vertical coordinate "${name}" has units "${units}", neither a pressure (hPa, Pa, millibars) nor a height (m, km)`,
+    `vertical coordinate "${name}" has units "${textAttribute(coordinate, "units") ?? ""}", neither a pressure (hPa, Pa, millibars) nor a height (m, km)`,
   );
+}
+
+/**
+ * A CF scalar coordinate that places `variable` vertically: a variable without dimensions, named in its
+ * `coordinates` attribute, whose units are a pressure or a height (NCEP/NCAR's 200 hPa monthly means:
+ * `uwnd:coordinates = "level"`, `level = 200 hPa`). The first such one; undefined without.
+ * @param {NetCDFFile} file
+ * @param {NetCDFVariable} variable
+ */
+export function scalarVerticalCoordinateOf(file, variable) {
+  for (const name of (textAttribute(variable, "coordinates") ?? "").split(/\s+/).filter(Boolean)) {
+    const coordinate = findVariable(file, name);
+    if (coordinate === undefined || coordinate.shape.length !== 0) continue;
+    const kind = verticalKindOf(coordinate);
+    if (kind !== undefined) return { name, kind };
+  }
+  return undefined;
 }

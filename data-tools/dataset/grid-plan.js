@@ -8,8 +8,8 @@ import {
   dimensionLayout,
   findVariable,
   textAttribute,
+  scalarVerticalCoordinateOf,
   verticalKind,
-  verticalKindOf,
 } from "./coordinates.js";
 import { selectLatitude, selectLongitude } from "./horizontal.js";
 import { readPlannedSlab } from "./slab.js";
@@ -200,40 +200,30 @@ export async function planGrid(reference, others, geopotential, options) {
 }
 
 /**
- * A CF scalar coordinate that places a single-level variable vertically: a variable without dimensions, named in
- * the variable's `coordinates` attribute, whose units are a pressure or a height (NCEP/NCAR's 200 hPa monthly
- * means: `uwnd:coordinates = "level"`, `level = 200 millibar`). The first such one; undefined without.
+ * The value of the variable's CF scalar vertical coordinate (coordinates.js), or undefined without one.
  * @param {Entry} entry
  */
 async function scalarVerticalCoordinate(entry) {
-  const names = (textAttribute(entry.variable, "coordinates") ?? "").split(/\s+/).filter(Boolean);
-  for (const name of names) {
-    const variable = findVariable(entry.file, name);
-    if (variable === undefined || variable.shape.length !== 0) continue;
-    const kind = verticalKindOf(variable);
-    if (kind === undefined) continue;
-    const [value] = await entry.file.read(name);
-    if (!Number.isFinite(value)) {
-      throw new DataError(entry.file.path, `scalar coordinate "${name}" of "${entry.variable.name}" has no value`);
-    }
-    return { name, value: Number(value), kind };
+  const scalar = scalarVerticalCoordinateOf(entry.file, entry.variable);
+  if (scalar === undefined) return undefined;
+  const [value] = await entry.file.read(scalar.name);
+  if (!Number.isFinite(value)) {
+    throw new DataError(entry.file.path, `scalar coordinate "${scalar.name}" of "${entry.variable.name}" has no value`);
   }
-  return undefined;
+  return { ...scalar, value: Number(value) };
 }
 
 /**
  * The one level of a variable on a scalar vertical coordinate: its height from the standard atmosphere (a
  * pressure; a single-level file has no geopotential on that level) or its value (a height).
- * @param {{ name: string, value: number, kind: NonNullable<ReturnType<typeof verticalKindOf>> }} scalar
+ * @param {{ name: string, value: number, kind: import("./coordinates.js").VerticalKind }} scalar
  * @param {import("./vertical.js").LevelSelection} selection
  * @param {string} file
  */
 function scalarLevel(scalar, selection, file) {
   const { name, value, kind } = scalar;
-  const pressure = kind.kind === "pressure";
-  const heightM = pressure
-    ? pressureToHeightM(value * /** @type {number} */ (kind.toHpa))
-    : value * /** @type {number} */ (kind.toM);
+  const pressureHpa = kind.kind === "pressure" ? value * kind.toHpa : undefined;
+  const heightM = kind.kind === "pressure" ? pressureToHeightM(value * kind.toHpa) : value * kind.toM;
   const levels = chooseLevels([value], [heightM], selection, file, { name, units: kind.units });
   return {
     levels,
@@ -242,12 +232,12 @@ function scalarLevel(scalar, selection, file) {
       name,
       units: kind.units,
       values: [value],
-      heightSource: pressure ? "standard-atmosphere" : "height",
+      heightSource: pressureHpa === undefined ? "height" : "standard-atmosphere",
     }),
-    pressuresHpa: pressure ? [value * /** @type {number} */ (kind.toHpa)] : undefined,
+    pressuresHpa: pressureHpa === undefined ? undefined : [pressureHpa],
     conversions: [
       `height: the scalar coordinate "${name}" = ${value} ${kind.units}` +
-        (pressure ? `, ${Math.round(heightM)} m in the standard atmosphere` : ""),
+        (pressureHpa === undefined ? "" : `, ${Math.round(heightM)} m in the standard atmosphere`),
     ],
   };
 }

@@ -5,20 +5,9 @@
 import { DataError } from "../../../../data-tools/errors.js";
 import { HATO_TRACK } from "../../../../data-tools/synth/track.js";
 import { readBestTrack } from "../../../../data-tools/track/best-track.js";
+import { prng } from "../../../support/fuzz/cases.js";
 
 const CASES_PER_FORMAT = 700;
-
-/** A small seeded generator (mulberry32), so a failure replays. */
-function random(seed: number) {
-  let state = seed >>> 0;
-  return () => {
-    state = (state + 0x6d2b79f5) >>> 0;
-    let t = state;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const stamp = (ms: number) => new Date(ms).toISOString().replace(/[-T:]/g, "").slice(0, 10);
 const SOURCES = {
@@ -74,7 +63,7 @@ function mutate(text: string, next: () => number): string {
 }
 
 test.each(Object.keys(SOURCES))("%s corrupted: a sensible track or a DataError, nothing else", (file) => {
-  const next = random(20170823 + file.length);
+  const next = prng(20170823 + file.length);
   const outcomes = { read: 0, refused: 0 };
   for (let n = 0; n < CASES_PER_FORMAT; n++) {
     const text = mutate(SOURCES[file as keyof typeof SOURCES], next);
