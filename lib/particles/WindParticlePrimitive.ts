@@ -23,7 +23,7 @@ import {
 import { placementProblem } from "./RibbonPlacement";
 import { SimulationClock, type FrameStep } from "./simulationClock";
 import { SimulationPasses, type UpdateShaderKey } from "./SimulationPasses";
-import { fastestDrawnSpeedMps, mapStretch, trailPointStride } from "./trailDetail";
+import { fastestDrawnSpeedMps, fastestWindsOf, mapStretch, trailPointStride, type FastestWinds } from "./trailDetail";
 
 const WHO = "WindParticlePrimitive";
 
@@ -91,8 +91,8 @@ export class WindParticlePrimitive {
   private reportedProblem: string | undefined;
   /** The options {@link overGpuLimit} last checked (setOptions replaces the object). */
   private limitCheckedFor: ResolvedParticleOptions | undefined;
-  /** The fastest horizontal wind of the field, m/s (for the ribbon's level of detail). */
-  private readonly fastestWindMps: number;
+  /** The field's fastest winds (for the ribbon's level of detail), read once. */
+  private readonly fastestWinds: FastestWinds;
   /** True while the particles move or wait for the field's first textures: frames are wanted. */
   private wantsFrames = false;
   private readonly requestNextFrame = (): boolean => this.wantsFrames && this.opts.requestRenderWhileAnimating;
@@ -111,7 +111,7 @@ export class WindParticlePrimitive {
     }
     this.field = options.field;
     this.names = windVariablesOf(options.field);
-    this.fastestWindMps = fastestDrawnSpeedMps(options.field.variables, this.names, undefined);
+    this.fastestWinds = fastestWindsOf(options.field.variables, this.names);
     this.opts = resolveOptions(options, options.field.grid.heights.length);
     if (options.fusionGroup !== undefined && !(options.fusionGroup instanceof ParticleVolumeFusion)) {
       throw new DeveloperError("WindParticlePrimitive: options.fusionGroup must be a ParticleVolumeFusion.");
@@ -362,7 +362,7 @@ export class WindParticlePrimitive {
     const metresPerPixel = metresPerPixelOf(fs, bounds.maximumHeightM * map.x + map.y);
     if (metresPerPixel === undefined) return 1;
     const withW = this.opts.verticalMotion && this.names.w !== undefined;
-    const speed = withW ? fastestDrawnSpeedMps(this.field.variables, this.names, map.x) : this.fastestWindMps;
+    const speed = fastestDrawnSpeedMps(this.fastestWinds, withW ? map.x : undefined);
     const stretch = mapStretch(fs.mode !== SceneMode.SCENE3D, Math.max(Math.abs(bounds.south), Math.abs(bounds.north)));
     const segmentPx = (speed * this.pointSpacingS * stretch) / metresPerPixel;
     return trailPointStride(this.pointStride, segmentPx, this.opts.trailDetailPx, trailLength);

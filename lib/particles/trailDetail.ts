@@ -18,21 +18,32 @@ export const MAXIMUM_POINT_STRIDE = 32;
  */
 const LENGTHEN_BELOW = 0.8;
 
+/** The field's fastest winds, m/s: horizontal and, where it has one, vertical (0 without). */
+export interface FastestWinds {
+  readonly horizontalMps: number;
+  readonly verticalMps: number;
+}
+
 /**
- * The fastest a particle can move on screen, m/s of drawn displacement: the field's largest horizontal wind (its
- * "speed" variable's maximum where it has one, else the hypotenuse of the largest |u| and |v|), with the vertical
- * wind times the drawn height exaggeration added where particles follow it.
+ * The field's fastest winds, read once from its variables' ranges: horizontal, its "speed" variable's maximum where
+ * it has one, else the hypotenuse of the largest |u| and |v|; vertical, the largest |w|.
  */
-export function fastestDrawnSpeedMps(
-  variables: Readonly<Record<string, FieldVariable>>,
-  names: WindVariables,
-  verticalScale: number | undefined,
-): number {
+export function fastestWindsOf(variables: Readonly<Record<string, FieldVariable>>, names: WindVariables): FastestWinds {
   const largest = (v: FieldVariable | undefined) => (v === undefined ? 0 : Math.max(Math.abs(v.min), Math.abs(v.max)));
   const speed = Object.values(variables).find((v) => v.role === "speed");
-  const horizontal = speed?.max ?? Math.hypot(largest(variables[names.u]), largest(variables[names.v]));
-  if (verticalScale === undefined || names.w === undefined) return horizontal;
-  return Math.hypot(horizontal, largest(variables[names.w]) * verticalScale);
+  return {
+    horizontalMps: speed?.max ?? Math.hypot(largest(variables[names.u]), largest(variables[names.v])),
+    verticalMps: names.w === undefined ? 0 : largest(variables[names.w]),
+  };
+}
+
+/**
+ * The fastest a particle can move on screen, m/s of drawn displacement: the fastest horizontal wind, with the
+ * vertical wind times the drawn height exaggeration added where particles follow it (`verticalScale` given).
+ */
+export function fastestDrawnSpeedMps(winds: FastestWinds, verticalScale: number | undefined): number {
+  if (verticalScale === undefined) return winds.horizontalMps;
+  return Math.hypot(winds.horizontalMps, winds.verticalMps * verticalScale);
 }
 
 /**

@@ -136,51 +136,35 @@ test("near the pole particles keep finite, guarded longitudes and die at the dom
   }
 });
 
-test("in a field that changes in time the GPU follows the pathline, not the streamline", async () => {
-  const result = await session.track({
-    flow: "unsteady",
-    integrator: "rk4",
-    count: 300,
-    seed: 9,
-    dtS: 1800,
-    steps: 12,
-  });
+/**
+ * Tracks `flow` with RK4 in 30-minute steps and holds the GPU to the CPU pathline twin (worst gap < 2e-3°) while
+ * the streamline of the first field ends at least `streamlineGapDeg` from the pathline (the field did change).
+ */
+async function expectOnPathline(flow, seed, steps, streamlineGapDeg) {
+  const result = await session.track({ flow, integrator: "rk4", count: 300, seed, dtS: 1800, steps });
   expectClean(result);
   const particles = particlesOf(result).filter((p) => p.gpuAlive && p.cpuAlive && p.streamAlive);
   expect(particles.length).toBeGreaterThan(100);
   const toPath = particles.map((p) => distanceDeg(p.gpu, p.cpu, p.cpu[1]));
   const pathToStream = particles.map((p) => distanceDeg(p.stream, p.cpu, p.cpu[1]));
   console.log(
-    `unsteady: worst GPU-pathline gap ${Math.max(...toPath).toExponential(2)}°, pathline-streamline ${Math.min(...pathToStream).toFixed(2)}°+`,
+    `${flow}: worst GPU-pathline gap ${Math.max(...toPath).toExponential(2)}°, pathline-streamline ${Math.min(...pathToStream).toFixed(2)}°+`,
   );
   expect(Math.max(...toPath)).toBeLessThan(2e-3);
+  expect(Math.min(...pathToStream)).toBeGreaterThan(streamlineGapDeg);
+}
+
+test("in a field that changes in time the GPU follows the pathline, not the streamline", async () => {
   // Over 6 h the streamline of the first field runs 432 km east; the pathline ends 216 km east and 216 km north:
   // 305 km (about 2.7°) apart.
-  expect(Math.min(...pathToStream)).toBeGreaterThan(2.5);
+  await expectOnPathline("unsteady", 9, 12, 2.5);
 });
 
 test("a pathline across a change of time-step pair stays on the CPU twin's (three steps, 12 h)", async () => {
   // At 6 h the blend moves from steps (0, 1) to (1, 2): a step taken with the old pair, a lost or doubled step, or a
-  // weight that jumps would put the GPU off the pathline by a step's travel (36 km, 0.3°) or more.
-  const result = await session.track({
-    flow: "turning",
-    integrator: "rk4",
-    count: 300,
-    seed: 11,
-    dtS: 1800,
-    steps: 24,
-  });
-  expectClean(result);
-  const particles = particlesOf(result).filter((p) => p.gpuAlive && p.cpuAlive && p.streamAlive);
-  expect(particles.length).toBeGreaterThan(100);
-  const toPath = particles.map((p) => distanceDeg(p.gpu, p.cpu, p.cpu[1]));
-  const pathToStream = particles.map((p) => distanceDeg(p.stream, p.cpu, p.cpu[1]));
-  console.log(
-    `turning: worst GPU-pathline gap ${Math.max(...toPath).toExponential(2)}°, pathline-streamline ${Math.min(...pathToStream).toFixed(2)}°+`,
-  );
-  expect(Math.max(...toPath)).toBeLessThan(2e-3);
-  // The streamline of the first field runs 864 km east in 12 h; the pathline ends 432 km north of the start.
-  expect(Math.min(...pathToStream)).toBeGreaterThan(5);
+  // weight that jumps would put the GPU off the pathline by a step's travel (36 km, 0.3°) or more. The streamline of
+  // the first field runs 864 km east in 12 h; the pathline ends 432 km north of the start.
+  await expectOnPathline("turning", 11, 24, 5);
 });
 
 test("with verticalMotion particles climb by w·t through the irregular height levels, and die above the top", async () => {

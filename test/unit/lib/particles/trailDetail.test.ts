@@ -6,6 +6,7 @@ import { ribbonVertexCount } from "../../../../lib/particles/ParticleDraw";
 import {
   drawnSegments,
   fastestDrawnSpeedMps,
+  fastestWindsOf,
   mapStretch,
   MAXIMUM_POINT_STRIDE,
   trailPointStride,
@@ -24,12 +25,13 @@ const variable = (role: FieldVariable["role"], min: number, max: number): FieldV
 test("the fastest wind is the speed variable's maximum, else the hypotenuse of the largest |u| and |v|", () => {
   const names = { u: "u", v: "v", w: "w" };
   const uv = { u: variable("u", -30, 40), v: variable("v", -30, 20) };
-  expect(fastestDrawnSpeedMps(uv, names, undefined)).toBeCloseTo(50, 9);
-  expect(fastestDrawnSpeedMps({ ...uv, speed: variable("speed", 0, 45) }, names, undefined)).toBe(45);
+  expect(fastestDrawnSpeedMps(fastestWindsOf(uv, names), undefined)).toBeCloseTo(50, 9);
+  expect(fastestDrawnSpeedMps(fastestWindsOf({ ...uv, speed: variable("speed", 0, 45) }, names), undefined)).toBe(45);
   // With vertical motion, w counts as drawn: times the height exaggeration.
   const withW = { ...uv, w: variable("w", -0.5, 1) };
-  expect(fastestDrawnSpeedMps(withW, names, 30)).toBeCloseTo(Math.hypot(50, 30), 9);
-  expect(fastestDrawnSpeedMps(withW, { u: "u", v: "v", w: undefined }, 30)).toBeCloseTo(50, 9);
+  expect(fastestDrawnSpeedMps(fastestWindsOf(withW, names), 30)).toBeCloseTo(Math.hypot(50, 30), 9);
+  expect(fastestDrawnSpeedMps(fastestWindsOf(withW, { u: "u", v: "v", w: undefined }), 30)).toBeCloseTo(50, 9);
+  expect(fastestDrawnSpeedMps(fastestWindsOf(withW, names), undefined)).toBeCloseTo(50, 9);
 });
 
 test("the map stretches ground distances by 1 / cos(latitude), held at 85°; the globe does not", () => {
