@@ -77,6 +77,17 @@ export {
   type ValueSource,
 } from "./volume/cpuRayCaster";
 export type { VolumeValues } from "./volume/cpuSampling";
+export {
+  KM_PER_DEGREE,
+  MAXIMUM_STORM_SPEED_MPS,
+  createStormMotion,
+  motionInTextureUnitsInto,
+  motionPositionsInto,
+  motionShiftWeight,
+  stormMotionInto,
+  type StormMotion,
+  type TimeBlending,
+} from "./field/stormMotion";
 export { mapRayGeometry } from "./volume/mapGeometry";
 export { createLayout, updateLayout, type VolumeLayout } from "./volume/volumeLayout";
 export type { Geodetic, Ray, ShellBox } from "./volume/shellGeometry";

@@ -1,6 +1,7 @@
 // The storm track panel: the tile set's track (`typhoon-tiles build --track`, the manifest's `track`) drawn as
 // entities by CesiumTyphoon.addStormTrack (the path, a point per step coloured by intensity, the centre now), shown
-// or hidden. A tile set without a track hides the section.
+// or hidden, and the field's blending in time along it (`field.timeBlending`). A tile set without a track hides the
+// section.
 /* global CesiumTyphoon */
 
 /**
@@ -25,6 +26,12 @@ export function trackControls(viewer, field) {
       apply: (value) => {
         for (const entity of entities) entity.show = value === "true";
       },
+    },
+    {
+      id: "track-motion",
+      param: "blend",
+      read: () => String(field.timeBlending === "motion"),
+      apply: (value) => (field.timeBlending = value === "true" ? "motion" : "linear"),
     },
   ];
 }

@@ -2,7 +2,8 @@
 // conversion of wind (m/s) into degrees per second. Shared by the three integrators and the update pass.
 // Needs defined before it: HEIGHT_COUNT (levels in field.grid.heights); EARTH_RADIUS_M (metres) and
 // MINIMUM_COS_LATITUDE (the pole guard, cos 89 degrees), from lib/particles/integrators.ts, so the GPU and its
-// CPU twin share them; VERTICAL_MOTION to integrate w.
+// CPU twin share them; VERTICAL_MOTION to integrate w; STORM_MOTION (after glsl/common/stormMotion.chunk.glsl, in
+// degrees) to read each step where the storm track shifts the point to.
 // Texture x runs west -> east over the level's cells, y south -> north, z over the irregular heights, so a
 // height becomes z through the u_heightsM lookup. NaN texels are missing data.
 
@@ -58,20 +59,29 @@ bool domainCoordinate(vec3 p, out vec3 uvw) {
   return lonInside && p.y >= u_boundsDeg.y && p.y <= u_boundsDeg.w && uvw.z >= 0.0;
 }
 
-// Wind (u, v, w) in m/s at p and time weight (0 = earlier step, 1 = later); false where missing or outside.
+// Wind (u, v, w) in m/s at p and time weight (0 = earlier step, 1 = later); false where missing or outside (p, or
+// with STORM_MOTION where p reads either step).
 bool windAt(vec3 p, float weight, out vec3 windMps) {
-  vec3 uvw;
+  vec3 uvw0;
+  vec3 uvw1;
   windMps = vec3(0.0);
-  if (!domainCoordinate(p, uvw)) {
+  if (!domainCoordinate(p, uvw0)) {
     return false;
   }
-  float u0 = texture(u_u0, uvw).r;
-  float v0 = texture(u_v0, uvw).r;
-  windMps.x = u0 + (texture(u_u1, uvw).r - u0) * weight;
-  windMps.y = v0 + (texture(u_v1, uvw).r - v0) * weight;
+  uvw1 = uvw0;
+#ifdef STORM_MOTION
+  vec4 shifted = stormMotionPositions(vec2(wrapLongitude(p.x), p.y), weight);
+  if (!domainCoordinate(vec3(shifted.xy, p.z), uvw0) || !domainCoordinate(vec3(shifted.zw, p.z), uvw1)) {
+    return false;
+  }
+#endif
+  float u0 = texture(u_u0, uvw0).r;
+  float v0 = texture(u_v0, uvw0).r;
+  windMps.x = u0 + (texture(u_u1, uvw1).r - u0) * weight;
+  windMps.y = v0 + (texture(u_v1, uvw1).r - v0) * weight;
 #ifdef VERTICAL_MOTION
-  float w0 = texture(u_w0, uvw).r;
-  windMps.z = w0 + (texture(u_w1, uvw).r - w0) * weight;
+  float w0 = texture(u_w0, uvw0).r;
+  windMps.z = w0 + (texture(u_w1, uvw1).r - w0) * weight;
 #endif
   return !(isMissing(windMps.x) || isMissing(windMps.y) || isMissing(windMps.z));
 }

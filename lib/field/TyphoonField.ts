@@ -18,6 +18,7 @@ import { TextureStore, type LevelTexture } from "./TextureStore";
 import { TileStore, type TileFailure } from "./TileStore";
 import { metresPerPixelOf, viewRectangleDegreesOf, type FieldView } from "./viewMetrics";
 import { chooseTextureFormat, type TextureFormat } from "./volumeTexture";
+import { createStormMotion, stormMotionInto, type TimeBlending } from "./stormMotion";
 
 /** The pair of level textures a variable shows now, kept until a newer pair is complete. */
 interface ShownPair {
@@ -61,6 +62,7 @@ export class TyphoonField {
   private levelTooLargeReported = false;
   /** The validated manifest. */
   readonly manifest: Manifest;
+  private blending: TimeBlending;
 
   /** The options in effect, resolved against FIELD_OPTIONS before the manifest was fetched. */
   private readonly options: ResolvedFieldOptions;
@@ -84,10 +86,14 @@ export class TyphoonField {
     this.times = manifest.times;
     this.timesMs = timesToMs(manifest.times);
     this.options = options;
+    this.blending = options.timeBlending;
     this.sampledTimes = {
       timesMs: this.timesMs,
       timeMode: options.timeMode,
       levelCount: manifest.tiles.levels.length,
+      track: manifest.track,
+      blending: () => this.blending,
+      stormMotionRadiusKm: options.stormMotionRadiusKm,
     };
     const variables: Record<string, FieldVariable> = {};
     for (const [name, v] of Object.entries(manifest.variables)) {
@@ -161,6 +167,24 @@ export class TyphoonField {
   }
 
   /**
+   * How two time steps are blended now (see {@link TyphoonFieldOptions.timeBlending}); both primitives and
+   * {@link sample} follow a change from the next frame. "motion" on a tile set without a track blends linearly.
+   * @throws DeveloperError for a value other than "motion" or "linear".
+   */
+  get timeBlending(): TimeBlending {
+    return this.blending;
+  }
+
+  set timeBlending(value: TimeBlending) {
+    if (value !== "motion" && value !== "linear") {
+      throw new DeveloperError(
+        `TyphoonField.timeBlending must be one of "motion", "linear", got ${JSON.stringify(value)}.`,
+      );
+    }
+    this.blending = value;
+  }
+
+  /**
    * One variable's whole level at one time step, assembled from its tiles.
    *
    * @param level - Pyramid level; default the finest (the grid).
@@ -194,7 +218,8 @@ export class TyphoonField {
 
   /**
    * A variable's value at a point and time, from tiles already on the CPU (see {@link prepareSample}),
-   * trilinear in space (the finest level that has the data) and linear in time.
+   * trilinear in space (the finest level that has the data), blended in time as the primitives blend it
+   * ({@link timeBlending}).
    *
    * @param longitude - Degrees. @param latitude - Degrees. @param heightM - Metres above the ellipsoid.
    * @returns The value in the variable's units, or undefined outside the data, next to missing cells, or not loaded.
@@ -260,6 +285,16 @@ export class TyphoonField {
     const t0 = this.timesMs[result.timeIndex0];
     const t1 = this.timesMs[result.timeIndex1];
     result.weight = t1 === t0 ? 0 : Math.min(1, Math.max(0, (timeMs - t0) / (t1 - t0)));
+    const radiusKm = this.options.stormMotionRadiusKm;
+    stormMotionInto(
+      this.manifest.track,
+      this.timesMs,
+      result.timeIndex0,
+      result.timeIndex1,
+      this.blending,
+      radiusKm,
+      result.motion,
+    );
     return result;
   }
 
@@ -388,6 +423,7 @@ export class TyphoonField {
     result.level = level;
     result.linear = format.linear;
     result.bounds = this.bounds[level];
+    result.motion ??= createStormMotion();
     shown.result = result;
   }
 

@@ -6,6 +6,7 @@ import type { TimeMode } from "../data/timeline";
 import {
   booleanOption,
   checkInteger,
+  checkNumber,
   defaultsOf,
   enumOption,
   fail,
@@ -14,6 +15,7 @@ import {
   type OptionTable,
 } from "../options/optionTable";
 import type { TyphoonFieldOptions } from "./fieldTypes";
+import type { TimeBlending } from "./stormMotion";
 
 const WHO = "TyphoonField.fromUrl";
 
@@ -72,6 +74,13 @@ export const FIELD_OPTIONS: OptionTable<ResolvedFieldOptions> = Object.freeze({
   tileTimeoutMs: positiveOption(20000),
   /** Wait before the first retry of a failed tile, ms, > 0; doubles per retry. */
   tileRetryDelayMs: positiveOption(500),
+  /** "motion" shifts the steps along the storm track before blending (without a track: "linear"), or "linear". */
+  timeBlending: enumOption<TimeBlending>("motion", ["motion", "linear"]),
+  /** Radius that moves with the storm in "motion" blending, km, in (0, 5000]. */
+  stormMotionRadiusKm: {
+    default: 300,
+    check: (value, name, who) => checkNumber(who, name, value, 0, 5000, "(]"),
+  },
 });
 
 /** The defaults of {@link TyphoonFieldOptions}, read off {@link FIELD_OPTIONS}, and the residency the budget assumes. */

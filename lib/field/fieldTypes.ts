@@ -2,6 +2,7 @@ import type { Texture3D } from "../cesium/types";
 import type { FetchLike } from "../data/loader";
 import type { VariableRole } from "../data/manifestTypes";
 import type { TimeMode } from "../data/timeline";
+import type { StormMotion, TimeBlending } from "./stormMotion";
 
 /** Options of `TyphoonField.fromUrl`; defaults and accepted values in `FIELD_OPTIONS` (fieldOptions.ts). */
 export interface TyphoonFieldOptions {
@@ -33,6 +34,18 @@ export interface TyphoonFieldOptions {
   readonly tileTimeoutMs?: number;
   /** Wait before the first retry of a failed tile, ms; doubles per retry (4 tries, waits capped at 8 s). Default 500. */
   readonly tileRetryDelayMs?: number;
+  /**
+   * How two time steps are blended: "motion" shifts each along the tile set's storm track before blending, so the
+   * eye moves instead of fading between two places (docs/field.md, "Blending in time"); "linear" blends each point
+   * in place (paper Eq. 13). "motion" without a track blends linearly. Settable later as `field.timeBlending`.
+   * Default "motion".
+   */
+  readonly timeBlending?: TimeBlending;
+  /**
+   * Radius around the storm's centre that moves with it in "motion" blending, km; the shift fades out over as
+   * much again (at least three times the storm's move in the step) and is nil beyond. Default 300.
+   */
+  readonly stormMotionRadiusKm?: number;
 }
 
 /** A variable as the field exposes it. */
@@ -76,6 +89,8 @@ export interface VolumeTextures {
   /** False when the textures are R32F that the GPU samples NEAREST. */
   linear: boolean;
   bounds: VolumeBounds;
+  /** The storm's move between the two steps, degrees: what "motion" blending shifts by (inactive: linear). */
+  motion: StormMotion;
 }
 
 /** What `errorEvent` reports: a tile that failed every retry, or the WebGL context lost. */

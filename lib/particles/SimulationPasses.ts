@@ -15,6 +15,8 @@ import rk4Chunk from "../../glsl/particles/rk4.chunk.glsl";
 import trailFrag from "../../glsl/particles/trail.frag.glsl";
 import updateFrag from "../../glsl/particles/update.frag.glsl";
 import windChunk from "../../glsl/particles/wind.chunk.glsl";
+import stormMotionChunk from "../../glsl/common/stormMotion.chunk.glsl";
+import { type StormMotionUniforms } from "../shaders/stormMotionUniforms";
 import { floatDefine } from "../shaders/floatDefine";
 import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
 import { ProgramCache } from "../shaders/shaderKey";
@@ -37,6 +39,8 @@ export interface UpdateShaderKey {
   readonly verticalMotion: boolean;
   /** Shed particles where they crowd (`densityRelaxationS` > 0): the update pass reads the density pass's counts. */
   readonly evenDensity: boolean;
+  /** The pair blends along the storm's track: each step read at a shifted point (STORM_MOTION). */
+  readonly stormMotion: boolean;
 }
 
 /** The update pass's program for `key`: the chunks in dependency order, the pass last. */
@@ -56,8 +60,16 @@ function createUpdateProgram(context: Context, key: UpdateShaderKey) {
         `DENSITY_CELLS ${DENSITY_CELLS}`,
         lifeFadeDefine(),
         ...(key.evenDensity ? ["EVEN_DENSITY"] : []),
+        ...(key.stormMotion ? ["STORM_MOTION"] : []),
       ],
-      sources: [randomChunk, windChunk, INTEGRATOR_CHUNKS[key.integrator], densityCellChunk, updateFrag],
+      sources: [
+        randomChunk,
+        ...(key.stormMotion ? [stormMotionChunk] : []),
+        windChunk,
+        INTEGRATOR_CHUNKS[key.integrator],
+        densityCellChunk,
+        updateFrag,
+      ],
     }),
     attributeLocations: FULLSCREEN_ATTRIBUTES,
   });
@@ -103,6 +115,12 @@ export class StepParameters {
   readonly densityShares = new Cartesian2(1, 1);
   /** 1 / densityRelaxationS: the shedding rate, per simulated second, where the density is far above the mean. */
   densityRatePerS = 0;
+  /** The storm's move between the pair's steps, degrees (glsl/common/stormMotion.chunk.glsl). */
+  readonly stormMotion: StormMotionUniforms = {
+    motion: new Cartesian4(),
+    metric: new Cartesian4(),
+    radiiKm: new Cartesian2(),
+  };
 }
 
 /**
@@ -160,6 +178,9 @@ export class SimulationPasses {
         u_density: tex(() => p.density),
         u_densityShares: () => p.densityShares,
         u_densityRatePerS: () => p.densityRatePerS,
+        u_stormMotion: () => p.stormMotion.motion,
+        u_stormMotionMetric: () => p.stormMotion.metric,
+        u_stormMotionRadiiKm: () => p.stormMotion.radiiKm,
       },
     });
     this.trailCommand = new DrawCommand({

@@ -10,6 +10,7 @@ import { toTimeMs } from "../field/fieldTime";
 import type { VolumeBounds } from "../field/fieldTypes";
 import { metresPerPixelOf } from "../field/viewMetrics";
 import type { TyphoonField } from "../field/TyphoonField";
+import { stormMotionUniformsInto } from "../shaders/stormMotionUniforms";
 import { boundsInto, frameWindInto, spawnRectangleInto, windVariablesOf, type FrameWind } from "./fieldWind";
 import { resolveOptions, type ResolvedParticleOptions, type WindParticleOptions } from "./particleOptions";
 import { DensityPass } from "./DensityPass";
@@ -75,6 +76,7 @@ export class WindParticlePrimitive {
     integrator: "rk2",
     verticalMotion: false,
     evenDensity: false,
+    stormMotion: false,
   };
   private readonly wind: FrameWind = { u: undefined, v: undefined, w: undefined, weightPerS: 0 };
   private context: Context | undefined;
@@ -257,6 +259,7 @@ export class WindParticlePrimitive {
     key.integrator = this.opts.integrator;
     key.verticalMotion = withW;
     key.evenDensity = this.opts.densityRelaxationS > 0;
+    key.stormMotion = this.wind.u!.motion.active;
     this.passes.ensure(context, this.textures, key);
     if (this.rampDirty) {
       this.draw.setColorRamp(context, this.opts.colorRamp);
@@ -318,6 +321,7 @@ export class WindParticlePrimitive {
     p.v1 = wind.v!.texture1;
     p.w0 = wind.w?.texture0;
     p.w1 = wind.w?.texture1;
+    stormMotionUniformsInto(u.motion, p.stormMotion);
   }
 
   /**

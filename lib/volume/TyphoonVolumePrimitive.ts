@@ -39,7 +39,13 @@ import { VolumeUniforms } from "./volumeUniforms";
 import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 
 const scratchSize: [number, number, number] = [1, 1, 1];
-const scratchKey: RaymarchShaderKey = { interpolation: "hybrid", silhouette: false, logDepth: false, fusion: "off" };
+const scratchKey: RaymarchShaderKey = {
+  interpolation: "hybrid",
+  silhouette: false,
+  logDepth: false,
+  fusion: "off",
+  stormMotion: false,
+};
 
 /**
  * A ray-cast volume of one field variable (wind speed by default), drawn on the globe as the shell segment of its
@@ -363,11 +369,13 @@ export class TyphoonVolumePrimitive {
     u.volume1 = textures.texture1;
     u.timeWeight = textures.weight;
     u.setLayout(this.layout);
+    u.setStormMotion(textures.motion, textures.bounds);
     u.setOptions(opts);
     // Textures the GPU cannot filter (R32F without OES_texture_float_linear) take the manual path.
     scratchKey.interpolation =
       opts.interpolation === "trilinear" && !textures.linear ? "trilinear-manual" : opts.interpolation;
     scratchKey.silhouette = opts.silhouette.enabled;
+    scratchKey.stormMotion = textures.motion.active;
     scratchKey.logDepth = frameState.useLogDepth;
     const fusion = opts.fusion ? this.joinFusion(frameState) : undefined;
     scratchKey.fusion = fusion === undefined ? "off" : opts.edges.enabled ? "fused-edges" : "fused";

@@ -5,6 +5,7 @@
  */
 import depthPackingChunk from "../../glsl/common/depthPacking.chunk.glsl";
 import shellChunk from "../../glsl/common/shell.chunk.glsl";
+import stormMotionChunk from "../../glsl/common/stormMotion.chunk.glsl";
 import fusionChunk from "../../glsl/fusion/fusion.chunk.glsl";
 import edgesFragment from "../../glsl/volume/edges.frag.glsl";
 import raymarchFragment from "../../glsl/volume/raymarch.frag.glsl";
@@ -27,6 +28,8 @@ export interface RaymarchShaderKey {
    * particle in. "fused-edges": as "fused", and also write the volume's own opacity for the edge pass.
    */
   fusion: "off" | "fused" | "fused-edges";
+  /** The pair blends along the storm's track ("motion" blending with a track): each step read at a shifted point. */
+  stormMotion: boolean;
 }
 
 /** What changes the edge pass's shader text. */
@@ -55,6 +58,7 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
   if (key.silhouette) defines.push("SILHOUETTE");
   if (key.fusion !== "off") defines.push("FUSION");
   if (key.fusion === "fused-edges") defines.push("FUSION_EDGES");
+  if (key.stormMotion) defines.push("STORM_MOTION");
   // Read log depth from the globe depth texture without Cesium deriving a log-depth-writing shader (as voxels do).
   if (key.logDepth) defines.push("LOG_DEPTH_READ_ONLY");
   return defines;
@@ -63,7 +67,8 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
 /** The ray-march fragment shader's sources for `key`: each chunk after what it needs, the pass last. */
 function raymarchSources(key: RaymarchShaderKey): string[] {
   const fusion = key.fusion === "off" ? [] : [depthPackingChunk, fusionChunk];
-  return [shellChunk, samplingChunk, ...fusion, raymarchFragment];
+  const motion = key.stormMotion ? [stormMotionChunk] : [];
+  return [shellChunk, ...motion, samplingChunk, ...fusion, raymarchFragment];
 }
 
 /**

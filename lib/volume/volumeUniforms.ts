@@ -11,6 +11,9 @@ import type { FusedVolume, ParticleVolumeFusion } from "../fusion/ParticleVolume
 import { parseColor } from "./transferFunction";
 import { HEIGHT_TABLE_SIZE, type EdgeOptions, type ResolvedVolumeOptions } from "./volumeTypes";
 import type { VolumeLayout } from "./volumeLayout";
+import type { VolumeBounds } from "../field/fieldTypes";
+import { createStormMotion, motionInTextureUnitsInto, type StormMotion } from "../field/stormMotion";
+import { stormMotionUniformsInto, type StormMotionUniforms } from "../shaders/stormMotionUniforms";
 
 /** Uniform values of both passes, refreshed in place each frame. */
 export class VolumeUniforms {
@@ -19,6 +22,13 @@ export class VolumeUniforms {
   table: Texture | undefined;
   image: Texture | undefined;
   timeWeight = 0;
+  /** The storm's move in the level texture's coordinates (glsl/common/stormMotion.chunk.glsl). */
+  private readonly textureMotion = createStormMotion();
+  readonly stormMotion: StormMotionUniforms = {
+    motion: new Cartesian4(),
+    metric: new Cartesian4(),
+    radiiKm: new Cartesian2(),
+  };
   readonly volumeSize = new Cartesian3(1, 1, 1);
   readonly valueRange = new Cartesian2(0, 1);
   readonly box = new Cartesian4();
@@ -60,6 +70,9 @@ export class VolumeUniforms {
     u_volume0: () => this.volume0,
     u_volume1: () => this.volume1,
     u_timeWeight: () => this.timeWeight,
+    u_stormMotion: () => this.stormMotion.motion,
+    u_stormMotionMetric: () => this.stormMotion.metric,
+    u_stormMotionRadiiKm: () => this.stormMotion.radiiKm,
     u_volumeSize: () => this.volumeSize,
     u_table: () => this.table,
     u_valueRange: () => this.valueRange,
@@ -103,6 +116,11 @@ export class VolumeUniforms {
       Cartesian4.fromElements(table[4 * i], table[4 * i + 1], table[4 * i + 2], table[4 * i + 3], this.heightTable[i]);
     }
     Cartesian3.fromElements(layout.size[0], layout.size[1], layout.size[2], this.volumeSize);
+  }
+
+  /** Copies the pair's storm motion (degrees) into the uniforms, in the level texture's coordinates. */
+  setStormMotion(motion: StormMotion, bounds: VolumeBounds): void {
+    stormMotionUniformsInto(motionInTextureUnitsInto(motion, bounds, this.textureMotion), this.stormMotion);
   }
 
   /** Copies the map's projection and the drawn box on it (an axis-aligned box) into the uniforms. No allocation. */

@@ -10,6 +10,22 @@ const OMEGA = (2 * Math.PI) / (48 * 3600);
 const ROT_LON = 120;
 const ROT_LAT = 20;
 
+/** The moving flow's storm centres at its three steps. */
+const MOVING_TRACK = [
+  [118, 19],
+  [120, 19],
+  [120, 21],
+];
+
+/** The moving flow at step k: a rotation about that step's centre. */
+function movingStepWind(k, lon, lat, _h, out) {
+  const rate = [2, 6, 2][k];
+  const [x, y] = MOVING_TRACK[k];
+  out[0] = -rate * (lat - y);
+  out[1] = rate * (lon - x);
+  out[2] = 0;
+}
+
 /** @type {Record<string, any>} */
 export const FLOWS = {
   rotation: {
@@ -89,7 +105,39 @@ export const FLOWS = {
       out[2] = 0;
     },
   },
+  moving: {
+    // Three steps 6 h apart, each a rotation about the storm's centre at that step (the flow's `track`: 2° east, then
+    // 2° north) at 2, 6 and 2 m/s per degree from it. Linear in longitude and latitude, so the tiles' trilinear
+    // reads are exact wherever a blend reads them. "motion" blending turns the particles about the moving centre;
+    // "linear" blends two rotations about different centres: the two pathlines part by tenths of a degree.
+    grid: { lon: [110, 0.25, 81], lat: [10, 0.25, 81] },
+    heights: [1000],
+    times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z", "2017-08-22T12:00:00Z"],
+    camera: { longitude: 120, latitude: 20, height: 6.0e6 },
+    track: MOVING_TRACK,
+    stepWind: movingStepWind,
+    wind(lon, lat, h, t, out) {
+      linearBlendOf(movingStepWind, 3, lon, lat, h, t, out);
+    },
+  },
 };
+
+/** Step winds (`stepWind`, steps 6 h apart) blended linearly in time between the steps (Eq. 13), clamped at the ends. */
+function linearBlendOf(stepWind, stepCount, lon, lat, h, t, out) {
+  const s = Math.min(stepCount - 1, Math.max(0, t / 21600));
+  const k = Math.min(stepCount - 2, Math.floor(s));
+  const f = s - k;
+  const later = new Float64Array(3);
+  stepWind(k, lon, lat, h, out);
+  stepWind(k + 1, lon, lat, h, later);
+  for (let c = 0; c < 3; c++) out[c] += (later[c] - out[c]) * f;
+}
+
+/** The flow's track as a tile set carries it (manifest `track`), or undefined for a flow without one. */
+export function trackOf(flow) {
+  if (flow.track === undefined) return undefined;
+  return { source: "analytic", points: flow.track.map(([longitude, latitude]) => ({ longitude, latitude })) };
+}
 
 /** The flow's grid as a tile-format grid. */
 export function gridOf(flow) {

@@ -9,7 +9,7 @@ import path from "node:path";
 import { main } from "../../data-tools/cli/main.js";
 import { writeTileSet } from "../../data-tools/tiles/writer.js";
 import { ensureSample, SAMPLE_DIR, SAMPLE_TILES } from "../../examples/sample.js";
-import { gridOf, slabOf } from "./flows.js";
+import { gridOf, slabOf, trackOf } from "./flows.js";
 import { REPO_ROOT } from "./server.js";
 
 export { ensureSample, SAMPLE_DIR, SAMPLE_TILES };
@@ -20,16 +20,21 @@ const SAMPLE_TIMES = ["--start", "2017-08-23T00:00:00Z", "--end", "2017-08-23T06
 /**
  * `typhoon-tiles synth` of the sample typhoon at the sample's three times into `nc`, then `build` into `tiles`.
  * Throws naming the step that failed.
- * @param {{ nc: string, tiles: string, levels: string, resolution?: string, bbox?: string }} options
- *   levels: hPa, comma-separated; resolution: degrees (default synth's); bbox: "west,south,east,north"
+ * @param {{ nc: string, tiles: string, levels: string, resolution?: string, bbox?: string, times?: string[],
+ *   build?: string[] }} options
+ *   levels: hPa, comma-separated; resolution: degrees (default synth's); bbox: "west,south,east,north"; times: the
+ *   synth's --start/--end/--step flags (default the sample's); build: more `build` flags
  */
-export async function synthSampleTiles({ nc, tiles, levels, resolution, bbox }) {
+export async function synthSampleTiles({ nc, tiles, levels, resolution, bbox, times, build = [] }) {
   const synth = ["synth", "--out", nc];
   if (resolution) synth.push("--resolution", resolution);
   synth.push("--levels", levels);
   if (bbox) synth.push("--bbox", bbox);
-  if ((await main([...synth, ...SAMPLE_TIMES])) !== 0) throw new Error(`typhoon-tiles synth failed for ${nc}`);
-  if ((await main(["build", nc, "--out", tiles])) !== 0) throw new Error(`typhoon-tiles build failed for ${nc}`);
+  if ((await main([...synth, ...(times ?? SAMPLE_TIMES)])) !== 0)
+    throw new Error(`typhoon-tiles synth failed for ${nc}`);
+  if ((await main(["build", nc, "--out", tiles, ...build])) !== 0) {
+    throw new Error(`typhoon-tiles build failed for ${nc}`);
+  }
 }
 
 /**
@@ -58,7 +63,8 @@ export function manifestPath(/** @type {string} */ name) {
  * 1° cells over the default domain (105–130° E, 10–30° N) unless `resolution` or `bbox` say otherwise, six pressure
  * levels, three times 3 h apart. Returns the manifest's URL path.
  * @param {string} name folder under .tmp/render-volume
- * @param {{ bbox?: string, resolution?: string }} [options]
+ * @param {{ bbox?: string, resolution?: string, levels?: string, times?: string[], build?: string[] }} [options]
+ *   levels, times and build as in {@link synthSampleTiles}
  */
 export async function makeSampleTiles(name, options = {}) {
   const work = path.join(REPO_ROOT, ".tmp/render-volume", name);
@@ -69,8 +75,10 @@ export async function makeSampleTiles(name, options = {}) {
     nc: path.join(work, "hato.nc"),
     tiles: path.join(work, "tiles"),
     resolution: options.resolution ?? "1",
-    levels: "1000,850,700,500,300,200",
+    levels: options.levels ?? "1000,850,700,500,300,200",
     bbox: options.bbox,
+    times: options.times,
+    build: options.build,
   });
   return manifestPath(name);
 }
@@ -79,15 +87,17 @@ export async function makeSampleTiles(name, options = {}) {
  * A 16-bit tile set of a field given by `readSlab` (no source file: empty provenance).
  * @param {string} outDir
  * @param {{ grid: any, times: string[], variables: { name: string, units: string, role: any }[],
- *   readSlab: (variable: string, timeIndex: number) => Promise<Float32Array> }} field
+ *   readSlab: (variable: string, timeIndex: number) => Promise<Float32Array>, track?: any }} field
+ *   track: the manifest's optional storm track
  */
-export function writeAnalyticTileSet(outDir, { grid, times, variables, readSlab }) {
+export function writeAnalyticTileSet(outDir, { grid, times, variables, readSlab, track }) {
   return writeTileSet({
     outDir,
     grid,
     times,
     variables,
     readSlab,
+    track: track === undefined ? undefined : () => track,
     bits: 16,
     provenance: { sources: [], conversions: [], options: {} },
   });
@@ -154,6 +164,7 @@ export async function writeFlowTileSets(flows, workDir) {
         ...(flow.withW ? [{ name: "w", units: "m s-1", role: "w" }] : []),
       ],
       readSlab: async (variable, t) => slabOf(flow, variable, t),
+      track: trackOf(flow),
     });
   }
 }

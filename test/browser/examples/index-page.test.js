@@ -74,6 +74,7 @@ function layerState(page) {
       levels: [...options.levels],
       particleExaggeration: options.heightExaggeration,
       trackShown: window.stormTrack.steps.every((entity) => entity.show) && window.stormTrack.now.show,
+      timeBlending: window.field.timeBlending,
     };
   });
 }
@@ -213,6 +214,7 @@ test("every panel drives its primitive property, the URL's hash follows, and ope
     particleCount: 4096,
     integrator: "rk4",
     trackShown: true,
+    timeBlending: "motion",
   });
 
   const edits = {
@@ -234,6 +236,7 @@ test("every panel drives its primitive property, the URL's hash follows, and ope
     "particle-levels": "0,4",
     "fusion-lambda": "0.3",
     "track-show": "false",
+    "track-motion": "false",
     // Last: a new variable replaces the volume, which must keep every setting above.
     "volume-variable": "u",
   };
@@ -261,6 +264,7 @@ test("every panel drives its primitive property, the URL's hash follows, and ope
     levels: [0, 4],
     particleExaggeration: 20,
     trackShown: false,
+    timeBlending: "linear",
   };
   expect(edited).toEqual(expected);
   // Hybrid spacing means nothing for nearest sampling: its slider is disabled.
@@ -279,6 +283,7 @@ test("every panel drives its primitive property, the URL's hash follows, and ope
     integrator: "rk4",
     levels: "0,4",
     lambda: "0.3",
+    blend: "false",
     time: "2017-08-22T12:00:00Z",
   });
   const camera = await page.evaluate(() => {

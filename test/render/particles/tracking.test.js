@@ -137,21 +137,25 @@ test("near the pole particles keep finite, guarded longitudes and die at the dom
 });
 
 /**
- * Tracks `flow` with RK4 in 30-minute steps and holds the GPU to the CPU pathline twin (worst gap < 2e-3°) while
- * the streamline of the first field ends at least `streamlineGapDeg` from the pathline (the field did change).
+ * Tracks `flow` with RK4 in 30-minute steps and holds the GPU to the CPU pathline twin (worst gap < `boundDeg`,
+ * default 2e-3°) while the streamline of the first field ends at least `streamlineGapDeg` from the pathline (the
+ * field did change). `timeBlending` is the field's; `keep` picks the particles compared by their start.
  */
-async function expectOnPathline(flow, seed, steps, streamlineGapDeg) {
-  const result = await session.track({ flow, integrator: "rk4", count: 300, seed, dtS: 1800, steps });
+async function expectOnPathline(flow, seed, steps, streamlineGapDeg, options = {}) {
+  const { timeBlending = "motion", boundDeg = 2e-3, keep = () => true } = options;
+  const { count = 300 } = options;
+  const result = await session.track({ flow, integrator: "rk4", count, seed, dtS: 1800, steps, timeBlending });
   expectClean(result);
-  const particles = particlesOf(result).filter((p) => p.gpuAlive && p.cpuAlive && p.streamAlive);
+  const particles = particlesOf(result).filter((p) => p.gpuAlive && p.cpuAlive && p.streamAlive && keep(p.start));
   expect(particles.length).toBeGreaterThan(100);
   const toPath = particles.map((p) => distanceDeg(p.gpu, p.cpu, p.cpu[1]));
   const pathToStream = particles.map((p) => distanceDeg(p.stream, p.cpu, p.cpu[1]));
   console.log(
-    `${flow}: worst GPU-pathline gap ${Math.max(...toPath).toExponential(2)}°, pathline-streamline ${Math.min(...pathToStream).toFixed(2)}°+`,
+    `${flow} (${timeBlending}): worst GPU-pathline gap ${Math.max(...toPath).toExponential(2)}°, pathline-streamline ${Math.min(...pathToStream).toFixed(2)}°+`,
   );
-  expect(Math.max(...toPath)).toBeLessThan(2e-3);
+  expect(Math.max(...toPath)).toBeLessThan(boundDeg);
   expect(Math.min(...pathToStream)).toBeGreaterThan(streamlineGapDeg);
+  return { result, particles };
 }
 
 test("in a field that changes in time the GPU follows the pathline, not the streamline", async () => {
@@ -166,6 +170,30 @@ test("a pathline across a change of time-step pair stays on the CPU twin's (thre
   // the first field runs 864 km east in 12 h; the pathline ends 432 km north of the start.
   await expectOnPathline("turning", 11, 24, 5);
 });
+
+describe.each(["motion", "linear"])(
+  "a storm moving along its track, three steps (12 h), %s blending",
+  (timeBlending) => {
+    test("the GPU stays on the CPU twin's pathline in that blending, across the change of time-step pair", async () => {
+      // Particles start within 6° of the first centre, so that they circle inside the domain: in its last half cell
+      // the texture clamps where the analytic wind goes on (measured 2.1e-2° off there, 1.2e-4° inside).
+      const keep = (start) => Math.hypot((start[0] - 118) * Math.cos((19 * Math.PI) / 180), start[1] - 19) < 6;
+      const { result } = await expectOnPathline("moving", 13, 24, 0.03, { timeBlending, keep, count: 600 });
+      // The other blending's pathline: "motion" turns particles near the storm about its moving centre, "linear"
+      // about a blend of two centres (measured up to 0.16° apart); a shader that ignored the mode would land on it.
+      const n = result.cpu.otherPathline.length / 3;
+      let widest = 0;
+      for (let i = 0; i < n; i++) {
+        const cpu = result.cpu.pathline.slice(3 * i, 3 * i + 3);
+        const other = result.cpu.otherPathline.slice(3 * i, 3 * i + 3);
+        if (result.cpu.alive[i] && keep(result.before.position.slice(4 * i, 4 * i + 2)))
+          widest = Math.max(widest, distanceDeg(other, cpu, cpu[1]));
+      }
+      console.log(`moving (${timeBlending}): the other blending's pathline ends up to ${widest.toFixed(3)}° away`);
+      expect(widest).toBeGreaterThan(0.1);
+    });
+  },
+);
 
 test("with verticalMotion particles climb by w·t through the irregular height levels, and die above the top", async () => {
   const spec = { flow: "rising", integrator: "rk2", count: 200, seed: 4, dtS: 1800, steps: 18, levels: [0, 1] };

@@ -25,11 +25,28 @@ function compare(gpu, cpu) {
   return { max, mean: sum / pixels, over8Ratio: over8 / pixels, coveredRatio: covered / pixels };
 }
 
+/** The motion "motion" blending would use for this pair, in the level texture's coordinates, whatever the field's mode. */
+function motionOf(field, textures) {
+  const degrees = CesiumTyphoon.createStormMotion();
+  const radiusKm = CesiumTyphoon.FIELD_DEFAULTS.stormMotionRadiusKm;
+  const { timeIndex0, timeIndex1, bounds } = textures;
+  CesiumTyphoon.stormMotionInto(
+    field.manifest.track,
+    field.timesMs,
+    timeIndex0,
+    timeIndex1,
+    "motion",
+    radiusKm,
+    degrees,
+  );
+  return CesiumTyphoon.motionInTextureUnitsInto(degrees, bounds, CesiumTyphoon.createStormMotion());
+}
+
 export async function runReference(spec) {
   const viewer = bareViewer(spec.width, spec.height, sceneModeOptions(spec));
   viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(spec.time);
   setView(viewer, spec.camera);
-  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest, spec.field);
   const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.volume }));
   const textures = await waitForVolume(viewer, field, volume.variable);
   const { level, timeIndex0, timeIndex1, weight } = textures;
@@ -37,6 +54,13 @@ export async function runReference(spec) {
   const values0 = await field.loadVolume(volume.variable, timeIndex0, level);
   const values1 = await field.loadVolume(volume.variable, timeIndex1, level);
   const layout = layoutOf(viewer, field, volume, textures);
+  // The pair's storm motion in the level texture's coordinates ("motion" blending; inactive: linear).
+  const motion = CesiumTyphoon.motionInTextureUnitsInto(
+    textures.motion,
+    textures.bounds,
+    CesiumTyphoon.createStormMotion(),
+  );
+  const motionActive = motion.active;
   const scene = viewer.scene;
   const rayAt = pixelRays(viewer.camera);
   // 2D and Columbus view: the rays are in map coordinates, and the twin marches the map's box.
@@ -71,18 +95,23 @@ export async function runReference(spec) {
       spec.height,
       rayAt,
       layout,
-      { values0, values1, weight, size },
+      { values0, values1, weight, size, motion },
       settings,
       geometryOf(layout),
     );
-    // A control that must fail the tolerance: the same mode at the wrong time (the earlier step alone), or, for a
-    // case with spec.controlClip, the right time with the box clipped elsewhere.
+    // A control that must fail the tolerance: the same mode at the wrong time (the earlier step alone); for a
+    // case with spec.controlClip, the right time with the box clipped elsewhere; with spec.controlBlending, the
+    // right time blended the other way ("linear" for a motion-blended image, "motion" for a linear one).
+    const controlMotion = spec.controlBlending === "motion" ? motionOf(field, textures) : undefined;
+    const controlValues = spec.controlBlending
+      ? { values0, values1, weight, size, motion: controlMotion }
+      : { values0, values1, weight: spec.controlClip ? weight : 0, size, motion };
     const control = CesiumTyphoon.renderReferenceImage(
       spec.width,
       spec.height,
       rayAt,
       controlLayout,
-      { values0, values1, weight: spec.controlClip ? weight : 0, size },
+      controlValues,
       settings,
       geometryOf(controlLayout),
     );
@@ -99,5 +128,5 @@ export async function runReference(spec) {
   const glError = scene.context._gl.getError();
   viewer.destroy();
   field.destroy();
-  return { results, modeDifference, weight, level, size, glError };
+  return { results, modeDifference, weight, level, size, glError, motionActive };
 }

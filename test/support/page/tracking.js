@@ -3,7 +3,7 @@
 // before and after, and integrates the same particles on the CPU twin (float64) for comparison.
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
-import { FLOWS, domainOf } from "/test/support/flows.js";
+import { FLOWS, domainOf, trackOf } from "/test/support/flows.js";
 import { testViewer, wait } from "/test/support/page/viewer.js";
 
 /**
@@ -19,7 +19,10 @@ export async function runTracking(spec) {
   setView(viewer, flow.camera);
   const context = viewer.scene.context;
   const caps = { colorBufferFloat: context.colorBufferFloat, textureFloatLinear: context.textureFloatLinear };
-  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifestUrl, { preferFloatTextures: true });
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifestUrl, {
+    preferFloatTextures: true,
+    timeBlending: spec.timeBlending ?? "motion",
+  });
   const particles = new CesiumTyphoon.WindParticlePrimitive({
     field,
     particleCount: spec.count,
@@ -62,14 +65,46 @@ export async function runTracking(spec) {
   };
 }
 
-/** The CPU twin from the same start positions: the pathline, and (for comparison) the streamline at t = 0. */
+/**
+ * A flow with a track blended as "motion" blending does, with the library's CPU twin of the shift
+ * (stormMotionInto, motionPositionsInto): each step's analytic wind read where the point reads that step.
+ */
+function motionWindOf(flow) {
+  const track = trackOf(flow);
+  const timesMs = Float64Array.from(flow.times, (time) => Date.parse(time));
+  const radiusKm = CesiumTyphoon.FIELD_DEFAULTS.stormMotionRadiusKm;
+  const motion = CesiumTyphoon.createStormMotion();
+  const at = new Float64Array(4);
+  const later = new Float64Array(3);
+  return (lon, lat, h, t, out) => {
+    const timeMs = timesMs[0] + 1000 * t;
+    let k = 0;
+    while (k < timesMs.length - 2 && timeMs >= timesMs[k + 1]) k++;
+    const f = Math.min(1, Math.max(0, (timeMs - timesMs[k]) / (timesMs[k + 1] - timesMs[k])));
+    CesiumTyphoon.stormMotionInto(track, timesMs, k, k + 1, "motion", radiusKm, motion);
+    CesiumTyphoon.motionPositionsInto(motion, lon, lat, f, at);
+    flow.stepWind(k, at[0], at[1], h, out);
+    flow.stepWind(k + 1, at[2], at[3], h, later);
+    for (let c = 0; c < 3; c++) out[c] += (later[c] - out[c]) * f;
+  };
+}
+
+/**
+ * The CPU twin from the same start positions: the pathline in the field's blending, for a flow with a track the
+ * pathline in the other blending, and (for comparison) the streamline at t = 0.
+ */
 function cpuTwin(flow, spec, before) {
   const domain = domainOf(flow);
   const pathline = [];
+  const otherPathline = [];
   const streamline = [];
   const alive = [];
   const streamAlive = [];
-  const frozen = (lon, lat, h, _t, out) => flow.wind(lon, lat, h, 0, out);
+  const motion = flow.track !== undefined ? motionWindOf(flow) : undefined;
+  const linear = (spec.timeBlending ?? "motion") === "linear";
+  const wind = motion === undefined || linear ? flow.wind : motion;
+  const otherWind = motion === undefined ? undefined : linear ? motion : flow.wind;
+  const frozen = (lon, lat, h, _t, out) => wind(lon, lat, h, 0, out);
   const inside = (sampler) => (lon, lat, h, t, out) => {
     const x = ((((lon - domain.west) % 360) + 360) % 360) + domain.west;
     const periodic = domain.east - domain.west >= 359.999;
@@ -83,12 +118,17 @@ function cpuTwin(flow, spec, before) {
     const q = new Float64Array(p);
     const tracker = CesiumTyphoon.trackParticle;
     const vertical = spec.verticalMotion ?? false;
-    const done = tracker(spec.integrator, p, 0, spec.dtS, spec.steps, inside(flow.wind), domain, vertical);
+    const done = tracker(spec.integrator, p, 0, spec.dtS, spec.steps, inside(wind), domain, vertical);
     const streamDone = tracker(spec.integrator, q, 0, spec.dtS, spec.steps, inside(frozen), domain, vertical);
     alive.push(done === spec.steps);
     streamAlive.push(streamDone === spec.steps);
     pathline.push(p[0], p[1], p[2]);
     streamline.push(q[0], q[1], q[2]);
+    if (otherWind !== undefined) {
+      const o = new Float64Array(before.position.slice(4 * i, 4 * i + 3));
+      tracker(spec.integrator, o, 0, spec.dtS, spec.steps, inside(otherWind), domain, vertical);
+      otherPathline.push(o[0], o[1], o[2]);
+    }
   }
-  return { pathline, streamline, alive, streamAlive, domain };
+  return { pathline, otherPathline, streamline, alive, streamAlive, domain };
 }

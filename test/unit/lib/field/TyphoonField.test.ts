@@ -10,9 +10,10 @@ const heights = [100, 500, 1500];
 const u = (t: number, i: number, j: number, k: number) =>
   -10 - 10 * t + 0.001 * (1 + t) * (100 * i + 37 * j + 1000 * k);
 
-/** A 4 × 3 grid cut into 2-column tiles: level 1 has 2 × 2 tiles, level 0 one. */
-function manifestJson() {
+/** A 4 × 3 grid cut into 2-column tiles: level 1 has 2 × 2 tiles, level 0 one; `track` the optional storm track. */
+function manifestJson(track?: unknown) {
   const m = goodManifest() as Record<string, any>; // eslint-disable-line @typescript-eslint/no-explicit-any
+  if (track !== undefined) m.track = track;
   m.variables.u.quantization = [0, 1].map((t) => ({ offset: -10 - 10 * t, scale: 0.001 * (1 + t) }));
   m.tiles.maxColumns = 2;
   m.tiles.levels = [
@@ -46,12 +47,12 @@ function tilePng(level: number, x: number, y: number): Uint8Array {
   return greyPng(codes, width, height * heights.length, 16);
 }
 
-function makeFetch(overrides: Record<string, () => ReturnType<typeof response>> = {}) {
+function makeFetch(overrides: Record<string, () => ReturnType<typeof response>> = {}, track?: unknown) {
   const requests: string[] = [];
   const fetch: FetchLike = async (url) => {
     requests.push(url);
     if (overrides[url]) return overrides[url]();
-    if (url === `${BASE}manifest.json`) return response(200, manifestJson());
+    if (url === `${BASE}manifest.json`) return response(200, manifestJson(track));
     const match = /u\/(\d+)\/(\d+)\/(\d+)_(\d+)\.png$/.exec(url);
     if (!match) return response(404);
     const [, level, x, y] = match.slice(1).map(Number);
@@ -125,6 +126,46 @@ describe("TyphoonField (CPU side)", () => {
     expect(field.sample("u", 121.5, 21.5, 300, new Date("2017-08-22T03:00:00Z"))).toBeCloseTo(at(1), 4);
     expect(field.sample("u", 130, 21.5, 300, time)).toBeUndefined();
     field.destroy();
+  });
+
+  test('with a track, sample reads each step shifted along it ("motion"), or in place ("linear")', async () => {
+    // The storm moves 1° east and 1° north in the 3 h step (150 km: 14 m/s). At a third of the step, a point 0.5°
+    // from the centre there (well within 300 km) reads step 0 a third of the move back and step 1 two thirds on.
+    const track = {
+      source: "test",
+      points: [
+        { longitude: 120, latitude: 20 },
+        { longitude: 121, latitude: 21 },
+      ],
+    };
+    const field = await TyphoonField.fromUrl(`${BASE}manifest.json`, { fetch: makeFetch({}, track).fetch });
+    expect(field.timeBlending).toBe("motion");
+    const time = JulianDate.fromIso8601("2017-08-22T01:00:00Z");
+    await field.prepareSample("u", time);
+    const w = 1 / 3;
+    const motion = (1 - w) * u(0, 2 / 3, 1 / 6, 0.5) + w * u(1, 5 / 3, 7 / 6, 0.5);
+    const linear = (1 - w) * u(0, 1, 0.5, 0.5) + w * u(1, 1, 0.5, 0.5);
+    // u is linear in space, so the two differ only by the change of its gradient between the steps: 0.03 m/s.
+    expect(Math.abs(motion - linear)).toBeGreaterThan(0.02);
+    expect(field.sample("u", 121, 20.5, 300, time)).toBeCloseTo(motion, 4);
+    field.timeBlending = "linear";
+    expect(field.sample("u", 121, 20.5, 300, time)).toBeCloseTo(linear, 4);
+    expect(() => (field.timeBlending = "shifted" as "linear")).toThrow(
+      'TyphoonField.timeBlending must be one of "motion", "linear", got "shifted".',
+    );
+    field.destroy();
+    // The option, and a pair with a step the storm was not found in (linear).
+    const gap = { source: "test", points: [{ longitude: 120, latitude: 20 }, null] };
+    const linearField = await TyphoonField.fromUrl(`${BASE}manifest.json`, {
+      fetch: makeFetch({}, track).fetch,
+      timeBlending: "linear",
+    });
+    const gapField = await TyphoonField.fromUrl(`${BASE}manifest.json`, { fetch: makeFetch({}, gap).fetch });
+    for (const f of [linearField, gapField]) {
+      await f.prepareSample("u", time);
+      expect(f.sample("u", 121, 20.5, 300, time)).toBeCloseTo(linear, 4);
+      f.destroy();
+    }
   });
 
   test("a failing tile is retried, then reported through errorEvent; loadVolume rejects naming it", async () => {

@@ -184,7 +184,13 @@ describe("TyphoonVolumePrimitive.update", () => {
 
 describe("shader key", () => {
   test("the mode, silhouettes and log depth change the defines; the enum codes come from TypeScript", () => {
-    const base = { interpolation: "hybrid" as const, silhouette: false, logDepth: false, fusion: "off" as const };
+    const base = {
+      interpolation: "hybrid" as const,
+      silhouette: false,
+      logDepth: false,
+      fusion: "off" as const,
+      stormMotion: false,
+    };
     const defines = raymarchDefines(base);
     expect(defines).toContain("INTERPOLATION INTERPOLATION_HYBRID");
     expect(defines).toContain("INTERPOLATION_TRILINEAR_MANUAL 2");
@@ -205,5 +211,8 @@ describe("shader key", () => {
       expect.arrayContaining(["FUSION", "FUSION_EDGES"]),
     );
     expect(new Set(modes.map((interpolation) => raymarchDefines({ ...base, interpolation }).join("\n"))).size).toBe(4);
+    expect(sameKey(base, { ...base, stormMotion: true })).toBe(false);
+    expect(raymarchDefines(base)).not.toContain("STORM_MOTION");
+    expect(raymarchDefines({ ...base, stormMotion: true })).toContain("STORM_MOTION");
   });
 });

@@ -29,7 +29,13 @@ test("destroy() releases both cached render states: the cache holds none of them
   try {
     const before = Object.keys(cache()).length;
     const renderer = new VolumeRenderer({}, new VolumeUniforms(), new BoundingSphere());
-    const key = { interpolation: "trilinear" as const, silhouette: false, logDepth: false, fusion: "off" as const };
+    const key = {
+      interpolation: "trilinear" as const,
+      silhouette: false,
+      logDepth: false,
+      fusion: "off" as const,
+      stormMotion: false,
+    };
     const state = frameState();
     renderer.queue(state, key, false, undefined, new BoundingSphere());
     renderer.queue(state, key, false, undefined, new BoundingSphere());
