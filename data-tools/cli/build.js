@@ -14,6 +14,7 @@ import { writeTileSet } from "../tiles/writer.js";
 import { SHARED_FLAGS, formatHelp, parseArgs } from "./args.js";
 import { createProgress } from "./progress.js";
 import { planTrack } from "../track/track-option.js";
+import { parseShard } from "../tiles/shard.js";
 
 const USAGE = "typhoon-tiles build FILE... --out DIR [options]";
 
@@ -46,6 +47,11 @@ const FLAGS = {
   },
   "track-level": { type: "number", valueName: "LEVEL", description: "with --track auto: the level, file units" },
   "track-storm": { type: "string", valueName: "ID", description: "the storm of an IBTrACS file (SID, NAME:SEASON)" },
+  shard: {
+    type: "string",
+    valueName: "I/N",
+    description: "write part I of N (a block of the time steps) for typhoon-tiles merge",
+  },
   provenance: {
     type: "string",
     valueName: "names|full",
@@ -85,7 +91,8 @@ const DEFAULTS = {
  */
 export function parseBuildArgs(argv) {
   const { positional, values } = parseArgs(argv, FLAGS, "build");
-  return { positional, values, ...fieldOptions(values) };
+  const shard = values.shard === undefined ? undefined : parseShard(String(values.shard));
+  return { positional, values, shard, ...fieldOptions(values) };
 }
 
 /**
@@ -131,7 +138,7 @@ function fieldOptions(values) {
  */
 export async function run(argv, overrides = {}) {
   const deps = { ...DEFAULTS, ...overrides };
-  const { positional, values, options, bits } = parseBuildArgs(argv);
+  const { positional, values, options, bits, shard } = parseBuildArgs(argv);
   if (values.help) {
     deps.stdout.write(`${formatHelp(USAGE, FLAGS)}\n`);
     return;
@@ -187,10 +194,12 @@ export async function run(argv, overrides = {}) {
       signal: controller.signal,
       onSlab: track?.onSlab,
       track: track?.track,
+      shard,
     });
     progress.finish();
     const inputBytes = (await Promise.all(positional.map((path) => deps.fileSize(path)))).reduce((a, b) => a + b, 0);
-    deps.stdout.write(`${summaryLine(result, field.variables, inputBytes, Date.now() - startMs)}\n`);
+    const part = shard === undefined ? "" : ` (part ${shard.index} of ${shard.count}, for typhoon-tiles merge)`;
+    deps.stdout.write(`${summaryLine(result, field.variables, inputBytes, Date.now() - startMs)}${part}\n`);
   } catch (error) {
     progress.finish();
     throw controller.signal.aborted ? controller.signal.reason : error;

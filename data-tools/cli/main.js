@@ -16,6 +16,10 @@ const COMMANDS = /** @type {Record<string, { summary: string, load: () => Promis
     load: () => import("./inspect.js"),
   },
   build: { summary: "build a texture tile set from NetCDF files", load: () => import("./build.js") },
+  merge: {
+    summary: "join the parts of a build sharded with build --shard I/N into one tile set",
+    load: () => import("./merge.js"),
+  },
   synth: {
     summary: "write the synthetic Super Typhoon Hato (2017) sample as NetCDF",
     load: () => import("./synth.js"),

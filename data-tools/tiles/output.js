@@ -17,8 +17,8 @@ import { UsageError } from "../errors.js";
  * Checks --out and creates the temporary folder beside it. Fails before any work is done when --out exists
  * (without force), is not a folder, or its parent is missing or read-only. Removes the leftovers of runs that
  * were killed outright (SIGKILL) and restores an old tile set such a run had moved aside.
- * With force, an existing --out is replaced only if it is empty or a tile set (has manifest.json), so a mistyped
- * --out cannot delete an unrelated folder.
+ * With force, an existing --out is replaced only if it is empty, a tile set (has manifest.json) or a part of one
+ * (shard.json), so a mistyped --out cannot delete an unrelated folder.
  * @param {string} outDir the --out folder as the user named it
  * @param {{ force?: boolean }} [options]
  * @returns {Promise<PreparedOutput>}
@@ -74,9 +74,10 @@ async function checkTarget(outDir, target, force) {
   if (!info.isDirectory()) throw new UsageError(`--out ${outDir} exists and is not a folder`);
   if (!force) throw new UsageError(`--out ${outDir} already exists; pass --force to replace it`);
   const entries = await readdir(target);
-  if (entries.length > 0 && !entries.includes("manifest.json")) {
+  if (entries.length > 0 && !entries.includes("manifest.json") && !entries.includes("shard.json")) {
     throw new UsageError(
-      `--out ${outDir} is not a tile set (no manifest.json); refusing to replace it even with --force`,
+      `--out ${outDir} is not a tile set (no manifest.json) nor a part of one (no shard.json); refusing to replace it ` +
+        "even with --force",
     );
   }
 }

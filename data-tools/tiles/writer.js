@@ -11,6 +11,7 @@ import { encodeTilePng } from "./png.js";
 import { downsample, extractTile, pyramidLevels, tileRanges, TILE_MAX_COLUMNS } from "./pyramid.js";
 import { encodeCodes, maxErrorOf, missingCodeFor, quantizationFor } from "./quantize.js";
 import { checkWriterOptions } from "./writer-options.js";
+import { SHARD_FILE, shardRecord, timeIndicesOf } from "./shard.js";
 
 /**
  * @typedef {import("./manifest.js").Manifest} Manifest
@@ -28,6 +29,7 @@ import { checkWriterOptions } from "./writer-options.js";
  *   signal?: AbortSignal,
  *   onSlab?: (variable: string, timeIndex: number, slab: Float32Array) => void,
  *   track?: () => import("../track/along-times.js").ManifestTrack | undefined,
+ *   shard?: import("./shard.js").Shard,
  * }} WriteTileSetOptions
  * @typedef {{ manifest: Manifest, outDir: string, tileCount: number, bytesWritten: number,
  *   maxErrors: Record<string, number> }} WriteTileSetResult
@@ -47,7 +49,8 @@ const LAYOUT = { tiles: { url: TILE_URL_TEMPLATE } };
  *   south, z from the lowest height, NaN = missing; it is called once per variable and time, in time order.
  *   onProgress is called after each tile with (tiles done, tiles in all). signal aborts between tiles. onSlab sees
  *   each slab as it is read (the track finder of --track auto); track gives the manifest's optional track once every
- *   slab is written.
+ *   slab is written. shard writes part I of N (`build --shard`): only its block of time steps (timeIndicesOf), with
+ *   shard.json in place of manifest.json, for `merge` (merge.js).
  * @returns {Promise<WriteTileSetResult>} maxErrors: per variable, the worst |decoded − exact| over all tiles
  * @throws {import("../errors.js").UsageError} for wrong options or an --out that exists (without force), before any work
  * @throws {DataError} for a slab of the wrong size, all missing, or with infinite values
@@ -75,11 +78,12 @@ async function writeInto(dir, options) {
   const { grid, times, variables, bits } = options;
   const levels = pyramidLevels(grid);
   const tilesPerSlab = levels.reduce((sum, level) => sum + level.tilesX * level.tilesY, 0);
-  const sink = tileSink(dir, options.outDir, tilesPerSlab * times.length * variables.length, options.onProgress);
+  const timeIndices = options.shard ? timeIndicesOf(options.shard, times.length) : times.map((_, t) => t);
+  const sink = tileSink(dir, options.outDir, tilesPerSlab * timeIndices.length * variables.length, options.onProgress);
   /** @type {Record<string, VariableEntry>} */
   const entries = {};
   for (const variable of variables) entries[variable.name] = emptyEntry(variable, bits);
-  for (let timeIndex = 0; timeIndex < times.length; timeIndex++) {
+  for (const timeIndex of timeIndices) {
     for (const variable of variables) {
       options.signal?.throwIfAborted();
       const slab = await options.readSlab(variable.name, timeIndex);
@@ -101,17 +105,16 @@ async function writeInto(dir, options) {
     }
   }
   const provenance = await provenanceOf(options);
-  const manifest = buildManifest({
-    grid,
-    times,
-    variables: entries,
-    levels,
-    maxColumns: TILE_MAX_COLUMNS,
-    provenance,
-    track: options.track?.(),
-  });
-  // Written last: a folder with manifest.json is a complete tile set.
-  await sink.save("manifest.json", new TextEncoder().encode(`${JSON.stringify(manifest, null, 2)}\n`), false);
+  const parts = { grid, times, variables: entries, levels, maxColumns: TILE_MAX_COLUMNS, provenance };
+  const manifest = buildManifest({ ...parts, track: options.track?.() });
+  const json = (/** @type {unknown} */ value) => new TextEncoder().encode(`${JSON.stringify(value, null, 2)}\n`);
+  // Written last: a folder with manifest.json is a complete tile set (a part has shard.json instead).
+  if (options.shard) {
+    const record = shardRecord({ ...parts, shard: options.shard, timeIndices, track: manifest.track });
+    await sink.save(SHARD_FILE, json(record), false);
+  } else {
+    await sink.save("manifest.json", json(manifest), false);
+  }
   /** @type {Record<string, number>} */
   const maxErrors = {};
   for (const [name, entry] of Object.entries(entries)) maxErrors[name] = entry.maxError;
