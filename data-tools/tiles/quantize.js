@@ -51,19 +51,35 @@ export function quantizationFor(values, bits) {
  * @returns {Uint8Array | Uint16Array}
  */
 export function encodeCodes(values, q, bits) {
+  return encodeMeasured(values, q, bits).codes;
+}
+
+/**
+ * {@link encodeCodes} and, in the same pass, the worst |decoded − value| over the valid values, decoded exactly as a
+ * reader does (into float32): never more than scale/2 plus one float32 rounding; 0 when no value is valid.
+ * @param {Float32Array} values
+ * @param {Pick<Quantization, "offset" | "scale">} q
+ * @param {Bits} bits
+ * @returns {{ codes: Uint8Array | Uint16Array, maxError: number }}
+ */
+export function encodeMeasured(values, q, bits) {
   const missing = missingCodeFor(bits);
   const largest = missing - 1;
   const codes = bits === 16 ? new Uint16Array(values.length) : new Uint8Array(values.length);
   const inverseScale = 1 / q.scale;
+  let maxError = 0;
   for (let i = 0; i < values.length; i++) {
     const value = values[i];
     if (Number.isNaN(value)) {
       codes[i] = missing;
       continue;
     }
-    codes[i] = codeOf(value, q.offset, inverseScale, largest);
+    const code = codeOf(value, q.offset, inverseScale, largest);
+    codes[i] = code;
+    const error = Math.abs(Math.fround(q.offset + q.scale * code) - value);
+    if (error > maxError) maxError = error;
   }
-  return codes;
+  return { codes, maxError };
 }
 
 /**
@@ -95,25 +111,12 @@ export function decodeCodes(codes, q, bits) {
 }
 
 /**
- * The worst |decoded − value| over the valid values, measured by encoding and decoding exactly as a reader does
- * (into float32), so it includes float rounding and is never more than scale/2 plus one float32 rounding.
- * 0 when there is no valid value.
+ * The worst |decoded − value| over the valid values (see {@link encodeMeasured}). 0 when there is no valid value.
  * @param {Float32Array} values
  * @param {Pick<Quantization, "offset" | "scale">} q
  * @param {Bits} bits
  * @returns {number}
  */
 export function maxErrorOf(values, q, bits) {
-  // One pass without temporary arrays: this runs on whole slabs, and peak memory is one slab.
-  const largest = missingCodeFor(bits) - 1;
-  const inverseScale = 1 / q.scale;
-  let worst = 0;
-  for (let i = 0; i < values.length; i++) {
-    const value = values[i];
-    if (Number.isNaN(value)) continue;
-    const decoded = Math.fround(q.offset + q.scale * codeOf(value, q.offset, inverseScale, largest));
-    const error = Math.abs(decoded - value);
-    if (error > worst) worst = error;
-  }
-  return worst;
+  return encodeMeasured(values, q, bits).maxError;
 }

@@ -1,15 +1,16 @@
 // @ts-check
 // writeTileSet: slabs in, a tile set folder out. It streams one slab (one
-// variable at one time) at a time, so peak memory is about one slab and its
-// coarsest levels, whatever the number of time steps.
+// variable at one time) at a time, so peak memory is about one slab, its
+// coarsest levels and the few tiles compressing behind it (on libuv's thread
+// pool, the second core's work), whatever the number of time steps.
 import { mkdir, readFile, writeFile } from "node:fs/promises";
 import { dirname, join, resolve } from "node:path";
 import { DataError } from "../errors.js";
 import { buildManifest, TILE_URL_TEMPLATE, tileUrl } from "./manifest.js";
 import { prepareOutput } from "./output.js";
-import { encodeTilePng } from "./png.js";
+import { encodeTilePng, encodeTilePngAsync } from "./png.js";
 import { downsample, extractTile, pyramidLevels, tileRanges, TILE_MAX_COLUMNS } from "./pyramid.js";
-import { encodeCodes, maxErrorOf, missingCodeFor, quantizationFor } from "./quantize.js";
+import { encodeMeasured, missingCodeFor, quantizationFor } from "./quantize.js";
 import { checkWriterOptions } from "./writer-options.js";
 import { SHARD_FILE, shardRecord, timeIndicesOf } from "./shard.js";
 
@@ -34,6 +35,20 @@ import { SHARD_FILE, shardRecord, timeIndicesOf } from "./shard.js";
  * @typedef {{ manifest: Manifest, outDir: string, tileCount: number, bytesWritten: number,
  *   maxErrors: Record<string, number> }} WriteTileSetResult
  */
+
+/**
+ * Tiles of small slabs compressing on libuv's thread pool while the next ones are cut: on two cores, two keep the
+ * second core busy.
+ */
+const COMPRESSIONS_IN_FLIGHT = 2;
+
+/**
+ * Slabs at least this large are compressed on the main thread, tile by tile, as each is cut (Node's zlib, still
+ * native): compressing them behind the next cuts kept more garbage alive at once, and a global 0.25° NetCDF4 file
+ * then peaked at 414–448 MB instead of 396–407 MB. Small slabs (a regional file's few tiles a step) gain most from the
+ * overlap and cost little memory.
+ */
+const OVERLAP_MAX_SLAB_BYTES = 16 * 1024 * 1024;
 
 /** Tiles are always written with the current template; the manifest records it. */
 const LAYOUT = { tiles: { url: TILE_URL_TEMPLATE } };
@@ -80,29 +95,36 @@ async function writeInto(dir, options) {
   const tilesPerSlab = levels.reduce((sum, level) => sum + level.tilesX * level.tilesY, 0);
   const timeIndices = options.shard ? timeIndicesOf(options.shard, times.length) : times.map((_, t) => t);
   const sink = tileSink(dir, options.outDir, tilesPerSlab * timeIndices.length * variables.length, options.onProgress);
+  const tiles = compressionQueue(sink.save, options.signal);
   /** @type {Record<string, VariableEntry>} */
   const entries = {};
   for (const variable of variables) entries[variable.name] = emptyEntry(variable, bits);
-  for (const timeIndex of timeIndices) {
-    for (const variable of variables) {
-      options.signal?.throwIfAborted();
-      const slab = await options.readSlab(variable.name, timeIndex);
-      options.onSlab?.(variable.name, timeIndex, slab);
-      const where = `variable ${variable.name} at time ${times[timeIndex]}`;
-      const q = checkedQuantization(slab, grid, bits, sourceFileOf(options, variable.name), where);
-      const entry = entries[variable.name];
-      entry.quantization.push({ offset: q.offset, scale: q.scale });
-      entry.min = Math.min(entry.min, q.min);
-      entry.max = Math.max(entry.max, q.max);
-      const slabError = await writeSlab(
-        slab,
-        q,
-        { grid, levels, bits, signal: options.signal },
-        (level, x, y) => tileUrl(LAYOUT, variable.name, timeIndex, level, x, y),
-        sink.save,
-      );
-      entry.maxError = Math.max(entry.maxError, slabError);
+  // Slabs are cut in time order while their tiles compress behind (compressionQueue).
+  try {
+    for (const timeIndex of timeIndices) {
+      for (const variable of variables) {
+        options.signal?.throwIfAborted();
+        const slab = await options.readSlab(variable.name, timeIndex);
+        options.onSlab?.(variable.name, timeIndex, slab);
+        const where = `variable ${variable.name} at time ${times[timeIndex]}`;
+        const q = checkedQuantization(slab, grid, bits, sourceFileOf(options, variable.name), where);
+        const entry = entries[variable.name];
+        entry.quantization.push({ offset: q.offset, scale: q.scale });
+        entry.min = Math.min(entry.min, q.min);
+        entry.max = Math.max(entry.max, q.max);
+        const slabError = await writeSlab(
+          slab,
+          q,
+          { grid, levels, bits, signal: options.signal },
+          (level, x, y) => tileUrl(LAYOUT, variable.name, timeIndex, level, x, y),
+          tiles,
+        );
+        entry.maxError = Math.max(entry.maxError, slabError);
+      }
     }
+    await tiles.drain();
+  } finally {
+    await tiles.settle();
   }
   const provenance = await provenanceOf(options);
   const parts = { grid, times, variables: entries, levels, maxColumns: TILE_MAX_COLUMNS, provenance };
@@ -122,34 +144,72 @@ async function writeInto(dir, options) {
 }
 
 /**
- * Writes every tile of every level of one slab and returns the worst quantization error over those levels.
- * The coarse levels are computed from the slab one at a time and dropped once written.
+ * Cuts every tile of every level of one slab into the compression queue and returns the worst quantization error
+ * over those levels. The coarse levels are computed from the slab one at a time and dropped once cut.
  * @param {Float32Array} slab
  * @param {import("./quantize.js").Quantization} q the slab's quantization, used for all its levels
  * @param {{ grid: Grid, levels: Level[], bits: 8 | 16, signal?: AbortSignal }} context
  * @param {(level: number, x: number, y: number) => string} urlOf
- * @param {(url: string, bytes: Uint8Array, isTile: boolean) => Promise<void>} save
+ * @param {ReturnType<typeof compressionQueue>} tiles where the tiles go to be compressed and saved
  * @returns {Promise<number>}
  */
-async function writeSlab(slab, q, context, urlOf, save) {
+async function writeSlab(slab, q, context, urlOf, tiles) {
   const { grid, levels, bits } = context;
   const nz = grid.heights.length;
   let worstError = 0;
   for (const [levelIndex, level] of levels.entries()) {
     const { values, nx, ny } = downsample(slab, grid.longitude.count, grid.latitude.count, nz, level.factor);
-    worstError = Math.max(worstError, maxErrorOf(values, q, bits));
     for (const range of tileRanges(level)) {
       context.signal?.throwIfAborted();
       const samples = extractTile(values, nx, ny, nz, range.x0, range.y0, range.width, range.height);
-      const codes = encodeCodes(samples, q, bits);
-      await save(
-        urlOf(levelIndex, range.x, range.y),
-        encodeTilePng({ width: range.width, height: range.height * nz, codes }),
-        true,
-      );
+      // The tiles cover the level once, so the worst error over them is the level's.
+      const { codes, maxError } = encodeMeasured(samples, q, bits);
+      worstError = Math.max(worstError, maxError);
+      const image = { width: range.width, height: range.height * nz, codes };
+      await tiles.add(urlOf(levelIndex, range.x, range.y), image, slab.byteLength < OVERLAP_MAX_SLAB_BYTES);
     }
   }
   return worstError;
+}
+
+/**
+ * Tiles on their way to disk, saved in the order they came: those of small slabs each compressed on libuv's thread
+ * pool (encodeTilePngAsync) while the writer cuts the next ones, from this slab or the next (`add` waits only when
+ * COMPRESSIONS_IN_FLIGHT tiles are compressing), those of large ones compressed at once; `drain` saves the rest; `settle` waits out any still running after
+ * a failure, so none outlives the write. `signal` aborts between tiles, as the cutting does.
+ * @param {(url: string, bytes: Uint8Array, isTile: boolean) => Promise<void>} save
+ * @param {AbortSignal | undefined} signal
+ */
+function compressionQueue(save, signal) {
+  /** @type {Promise<{ url: string, png: Uint8Array }>[]} */
+  const compressing = [];
+  const saveOldest = async () => {
+    const { url, png } = await /** @type {Promise<{ url: string, png: Uint8Array }>} */ (compressing.shift());
+    signal?.throwIfAborted();
+    await save(url, png, true);
+  };
+  return {
+    /**
+     * @param {string} url @param {import("./png.js").TileCodes} image
+     * @param {boolean} overlap compress on the thread pool behind the next cuts, else here and now
+     */
+    async add(url, image, overlap) {
+      if (!overlap) {
+        while (compressing.length > 0) await saveOldest();
+        signal?.throwIfAborted();
+        await save(url, encodeTilePng(image), true);
+        return;
+      }
+      compressing.push(encodeTilePngAsync(image).then((png) => ({ url, png })));
+      if (compressing.length >= COMPRESSIONS_IN_FLIGHT) await saveOldest();
+    },
+    async drain() {
+      while (compressing.length > 0) await saveOldest();
+    },
+    async settle() {
+      await Promise.allSettled(compressing);
+    },
+  };
 }
 
 /**

@@ -1,6 +1,6 @@
 import { PNG } from "pngjs";
 import { DataError } from "../../../../data-tools/errors.js";
-import { decodeTilePng, encodeTilePng } from "../../../../data-tools/tiles/png.js";
+import { decodeTilePng, encodeTilePng, encodeTilePngAsync } from "../../../../data-tools/tiles/png.js";
 import { pngChunkTypes } from "./synthetic.js";
 
 test.each([
@@ -15,6 +15,18 @@ test.each([
   expect(Array.from(decoded.codes)).toEqual(Array.from(codes));
   const png = PNG.sync.read(Buffer.from(bytes), { skipRescale: true });
   expect(Array.from({ length: 12 }, (_, i) => png.data[4 * i])).toEqual(Array.from(codes));
+});
+
+test("the writer's encoder (compressing on the thread pool) writes the same bytes, which pngjs reads (CRCs checked)", async () => {
+  const codes = Uint16Array.from({ length: 121 * 270 }, (_, i) => (i * 7919) % 65535);
+  const image = { width: 121, height: 270, codes };
+  const bytes = await encodeTilePngAsync(image);
+  expect(Buffer.from(bytes).equals(Buffer.from(encodeTilePng(image)))).toBe(true);
+  const png = PNG.sync.read(Buffer.from(bytes), { skipRescale: true, checkCRC: true } as object);
+  expect([png.width, png.height]).toEqual([121, 270]);
+  expect(Array.from({ length: 1000 }, (_, i) => png.data[4 * (i * 31)])).toEqual(
+    Array.from({ length: 1000 }, (_, i) => codes[i * 31]),
+  );
 });
 
 test("a code array that does not fill the image is a programming error", () => {
