@@ -135,19 +135,20 @@ function checkParts(dirs, records) {
  */
 function mergedManifest(records) {
   const first = records[0];
-  const ordered = [...records].sort((a, b) => a.shard.index - b.shard.index);
+  // The part that wrote each step: checkParts found every step covered once, and readShardRecord each part's own
+  // steps' quantization present.
+  /** @type {ShardRecord[]} */
+  const ownerOf = [];
+  for (const record of records) for (const t of record.timeIndices) ownerOf[t] = record;
   /** @type {Record<string, VariableEntry>} */
   const variables = {};
   for (const [name, entry] of Object.entries(first.variables)) {
-    const parts = ordered.map((record) => record.variables[name]);
+    const parts = records.map((record) => record.variables[name]);
     variables[name] = {
       ...entry,
-      quantization: first.times.map((_, t) => {
-        const owner = ordered.find((record) => record.timeIndices.includes(t));
-        const q = owner?.variables[name].quantization[t];
-        if (!q) throw new DataError(SHARD_FILE, `variable ${name} has no quantization at time step ${t}`);
-        return q;
-      }),
+      quantization: ownerOf.map(
+        (owner, t) => /** @type {{ offset: number, scale: number }} */ (owner.variables[name].quantization[t]),
+      ),
       maxError: Math.max(...parts.map((part) => part.maxError)),
       min: Math.min(...parts.map((part) => part.min)),
       max: Math.max(...parts.map((part) => part.max)),
@@ -156,13 +157,7 @@ function mergedManifest(records) {
   const track =
     first.track === undefined
       ? undefined
-      : {
-          source: first.track.source,
-          points: first.times.map((_, t) => {
-            const owner = ordered.find((record) => record.timeIndices.includes(t));
-            return owner?.track?.points[t] ?? null;
-          }),
-        };
+      : { source: first.track.source, points: ownerOf.map((owner, t) => owner.track?.points[t] ?? null) };
   return buildManifest({
     grid: first.grid,
     times: first.times,

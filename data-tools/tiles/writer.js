@@ -188,6 +188,9 @@ function compressionQueue(save, signal) {
     signal?.throwIfAborted();
     await save(url, png, true);
   };
+  const drain = async () => {
+    while (compressing.length > 0) await saveOldest();
+  };
   return {
     /**
      * @param {string} url @param {import("./png.js").TileCodes} image
@@ -195,7 +198,7 @@ function compressionQueue(save, signal) {
      */
     async add(url, image, overlap) {
       if (!overlap) {
-        while (compressing.length > 0) await saveOldest();
+        await drain();
         signal?.throwIfAborted();
         await save(url, encodeTilePng(image), true);
         return;
@@ -203,9 +206,7 @@ function compressionQueue(save, signal) {
       compressing.push(encodeTilePngAsync(image).then((png) => ({ url, png })));
       if (compressing.length >= COMPRESSIONS_IN_FLIGHT) await saveOldest();
     },
-    async drain() {
-      while (compressing.length > 0) await saveOldest();
-    },
+    drain,
     async settle() {
       await Promise.allSettled(compressing);
     },
