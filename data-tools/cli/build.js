@@ -1,5 +1,5 @@
 // @ts-check
-// typhoon-tiles build FILE... --out DIR: NetCDF in, a texture tile set out.
+// typhoon-tiles build INPUT... --out DIR: NetCDF files or Zarr stores in, a texture tile set out.
 // Opening and normalising the data is data-tools/dataset/, writing the tiles
 // data-tools/tiles/; this file reads the flags, wires Ctrl-C to an abort, shows
 // progress and prints the one summary line.
@@ -15,8 +15,9 @@ import { SHARED_FLAGS, formatHelp, parseArgs } from "./args.js";
 import { createProgress } from "./progress.js";
 import { planTrack } from "../track/track-option.js";
 import { parseShard } from "../tiles/shard.js";
+import { isRemote } from "../readers/zarr-store.js";
 
-const USAGE = "typhoon-tiles build FILE... --out DIR [options]";
+const USAGE = "typhoon-tiles build INPUT... --out DIR [options]   (NetCDF or GRIB2 files, Zarr folders or URLs)";
 
 /** @type {Record<string, import("./args.js").FlagSpec>} */
 const FLAGS = {
@@ -161,11 +162,25 @@ export async function run(argv, overrides = {}) {
   deps.signals.on("SIGINT", onInt);
   deps.signals.on("SIGTERM", onTerm);
   const startMs = Date.now();
-  const progress = createProgress(deps.stderr, "tiles");
+  /** @type {import("../dataset/types.js").NetCDFFile[]} */
+  const opened = [];
+  const openInput = async (/** @type {string} */ path) => {
+    const file = await deps.openNetCDF(path);
+    opened.push(file);
+    return file;
+  };
+  // A Zarr store is read in part: its input is the bytes fetched, shown as they arrive.
+  const fetchedBytes = () => opened.reduce((sum, file) => sum + (file.bytesRead?.() ?? 0), 0);
+  const detail = () => {
+    if (!opened.some((file) => file.bytesRead)) return "";
+    const megabytes = fetchedBytes() / 1e6;
+    return `${megabytes.toFixed(1)} MB read (${(megabytes / Math.max((Date.now() - startMs) / 1000, 0.001)).toFixed(1)} MB/s)`;
+  };
+  const progress = createProgress(deps.stderr, "tiles", Date.now, detail);
   /** @type {Awaited<ReturnType<typeof openField>> | undefined} */
   let field;
   try {
-    field = await openField(positional, options, deps);
+    field = await openField(positional, options, { ...deps, openNetCDF: openInput });
     const track =
       values.track === undefined
         ? undefined
@@ -182,7 +197,8 @@ export async function run(argv, overrides = {}) {
         ...field.provenance,
         sources: field.provenance.sources.map((source) => ({
           ...source,
-          file: values.provenance === "full" ? resolve(source.file) : publishedName(source.file),
+          file:
+            values.provenance === "full" && !isRemote(source.file) ? resolve(source.file) : publishedName(source.file),
         })),
         options: {
           ...field.provenance.options,
@@ -197,7 +213,10 @@ export async function run(argv, overrides = {}) {
       shard,
     });
     progress.finish();
-    const inputBytes = (await Promise.all(positional.map((path) => deps.fileSize(path)))).reduce((a, b) => a + b, 0);
+    const sizes = await Promise.all(
+      opened.map((file) => (file.bytesRead ? file.bytesRead() : deps.fileSize(file.path))),
+    );
+    const inputBytes = sizes.reduce((a, b) => a + b, 0);
     const part = shard === undefined ? "" : ` (part ${shard.index} of ${shard.count}, for typhoon-tiles merge)`;
     deps.stdout.write(`${summaryLine(result, field.variables, inputBytes, Date.now() - startMs)}${part}\n`);
   } catch (error) {
@@ -216,9 +235,23 @@ export async function run(argv, overrides = {}) {
  * @param {string} file as the user named it
  */
 export function publishedName(file) {
+  if (isRemote(file)) return publicUrl(file);
   const within = relative(process.cwd(), resolve(file));
   if (within !== "" && !within.startsWith("..") && !isAbsolute(within)) return within.split(sep).join("/");
   return basename(file);
+}
+
+/**
+ * A store's URL as a manifest may publish it: without credentials or a query (a presigned URL's signature).
+ * @param {string} url
+ */
+function publicUrl(url) {
+  const parsed = new URL(url);
+  parsed.username = "";
+  parsed.password = "";
+  parsed.search = "";
+  parsed.hash = "";
+  return parsed.href;
 }
 
 /**

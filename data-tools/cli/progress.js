@@ -30,13 +30,14 @@ export function formatDuration(seconds) {
  * @param {number} done
  * @param {number} total
  * @param {number} elapsedMs
+ * @param {string} [detail] more to say ("120.4 MB read")
  */
-export function formatProgressLine(label, done, total, elapsedMs) {
+export function formatProgressLine(label, done, total, elapsedMs, detail = "") {
   const fraction = total > 0 ? Math.min(1, done / total) : 0;
   const filled = Math.round(fraction * BAR_WIDTH);
   const bar = "#".repeat(filled) + "-".repeat(BAR_WIDTH - filled);
   const eta = done > 0 && done < total ? ` ETA ${formatDuration(((elapsedMs / done) * (total - done)) / 1000)}` : "";
-  return `${label} [${bar}] ${done}/${total} ${Math.floor(fraction * 100)}%${eta}`;
+  return `${label} [${bar}] ${done}/${total} ${Math.floor(fraction * 100)}%${detail ? `, ${detail}` : ""}${eta}`;
 }
 
 /**
@@ -44,13 +45,14 @@ export function formatProgressLine(label, done, total, elapsedMs) {
  * @param {ProgressStream} stream usually process.stderr
  * @param {string} label e.g. "tiles"
  * @param {() => number} [now] clock in ms (for tests)
+ * @param {() => string} [detail] more to say on each redraw ("120.4 MB read")
  * @returns {{ update: (done: number, total: number) => void, finish: () => void }}
  * @example
  * const progress = createProgress(process.stderr, "tiles");
  * await writeTileSet({ ...options, onProgress: progress.update });
  * progress.finish();
  */
-export function createProgress(stream, label, now = Date.now) {
+export function createProgress(stream, label, now = Date.now, detail = () => "") {
   const startMs = now();
   let lastDrawMs = -Infinity;
   let drawn = false;
@@ -60,7 +62,7 @@ export function createProgress(stream, label, now = Date.now) {
       const time = now();
       if (time - lastDrawMs < REDRAW_MS && done < total) return;
       lastDrawMs = time;
-      const line = formatProgressLine(label, done, total, time - startMs);
+      const line = formatProgressLine(label, done, total, time - startMs, detail());
       stream.write(`\r${line.slice(0, (stream.columns ?? 80) - 1)}\x1b[K`);
       drawn = true;
     },

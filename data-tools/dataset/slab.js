@@ -4,6 +4,7 @@
 // whatever the file's dimension order and storage direction. Each read asks
 // the reader for the hyperslab it needs only (the bbox's rows, one or two
 // column ranges, the span of the chosen levels, one time step).
+import { cOrderStrides } from "../readers/array-types.js";
 import { contiguousRuns } from "./horizontal.js";
 
 /** @typedef {import("./types.js").NetCDFFile} NetCDFFile */
@@ -65,18 +66,4 @@ export async function readPlannedSlab(plan, timeIndex) {
     }
   }
   return out;
-}
-
-/**
- * Element strides of a C-order (last index fastest) array of the given shape.
- * @param {number[]} shape
- */
-function cOrderStrides(shape) {
-  const strides = new Array(shape.length);
-  let stride = 1;
-  for (let dimension = shape.length - 1; dimension >= 0; dimension--) {
-    strides[dimension] = stride;
-    stride *= shape[dimension];
-  }
-  return strides;
 }

@@ -93,6 +93,9 @@ export function isoFromMs(ms) {
   return new Date(Math.round(ms / 1000) * 1000).toISOString().replace(/\.\d{3}Z$/, "Z");
 }
 
+/** The largest distance from 1970-01-01 a JavaScript Date can hold, ms. */
+const MAX_DATE_MS = 8.64e15;
+
 /**
  * Converts a time coordinate to epoch milliseconds, checking it is strictly ascending.
  * @param {ArrayLike<number>} values as stored (int64 arrives as float64: exact below 2^53)
@@ -116,6 +119,13 @@ export function cfTimesToMs(values, units, calendar, file, name) {
   for (let index = 0; index < times.length; index++) {
     if (!Number.isFinite(times[index])) {
       throw new DataError(file, `time coordinate "${name}" has a missing value at index ${index}`);
+    }
+    // Beyond ±275,000 years from 1970 a date does not exist (ECMAScript's range); only a corrupted value gets there.
+    if (Math.abs(times[index]) > MAX_DATE_MS) {
+      throw new DataError(
+        file,
+        `time coordinate "${name}" has ${values[index]} ${units} at index ${index}, outside any calendar date`,
+      );
     }
     if (index > 0 && times[index] <= times[index - 1]) {
       const what = times[index] === times[index - 1] ? "a duplicated" : "a decreasing";

@@ -1,5 +1,6 @@
 // @ts-check
-// The typed array that holds each NetCDF type's raw values, shared by both format back ends.
+// The typed array that holds each NetCDF type's raw values, shared by the format back ends, and the
+// strides of the C-order arrays they return.
 
 /**
  * Indexed by NetCDF type name; "string" has none (strings are read separately).
@@ -18,3 +19,18 @@ export const ARRAY_TYPES = {
   float: Float32Array,
   double: Float64Array,
 };
+
+/**
+ * Element strides of a C-order (last index fastest) array of the given shape.
+ * @param {number[]} shape
+ * @returns {number[]}
+ */
+export function cOrderStrides(shape) {
+  const strides = new Array(shape.length);
+  let stride = 1;
+  for (let axis = shape.length - 1; axis >= 0; axis--) {
+    strides[axis] = stride;
+    stride *= shape[axis];
+  }
+  return strides;
+}

@@ -1,23 +1,30 @@
 // @ts-check
-// The one entry point for reading NetCDF: recognises the format by its magic bytes, hands the file
-// to the matching back end, and adds what every format shares: slab checks and CF decoding.
+// The one entry point for reading input: recognises the format (a Zarr folder or URL, else the magic bytes),
+// hands the input to the matching back end, and adds what every format shares: slab checks and CF decoding.
 import { open, stat } from "node:fs/promises";
 import { DataError } from "../errors.js";
 import { decodeToFloat32, decodeToFloat64, decodingOf } from "./cf.js";
+import { conversionHint, openGRIB2 } from "./grib2.js";
 import { openNetCDF3 } from "./netcdf3.js";
 import { openNetCDF4 } from "./netcdf4.js";
+import { openZarr } from "./zarr.js";
+import { isRemote } from "./zarr-store.js";
 
 const HDF5_SIGNATURE = [0x89, 0x48, 0x44, 0x46, 0x0d, 0x0a, 0x1a, 0x0a];
 
 /**
  * Names the format from the first 8 bytes of a file.
  * @param {Uint8Array} head
- * @returns {"netcdf3" | "netcdf4" | null}
+ * @returns {"netcdf3" | "netcdf4" | "grib1" | "grib2" | null}
  */
 function sniff(head) {
   const isCDF = head[0] === 0x43 && head[1] === 0x44 && head[2] === 0x46;
   if (isCDF && (head[3] === 1 || head[3] === 2 || head[3] === 5)) return "netcdf3";
   if (HDF5_SIGNATURE.every((byte, index) => head[index] === byte)) return "netcdf4";
+  // "GRIB", then the edition number in byte 8.
+  if (String.fromCharCode(...head.subarray(0, 4)) === "GRIB" && (head[7] === 1 || head[7] === 2)) {
+    return head[7] === 2 ? "grib2" : "grib1";
+  }
   return null;
 }
 
@@ -35,19 +42,23 @@ function describeBytes(head) {
 
 /**
  * @param {string} path
+ * @returns {Promise<import("node:fs").Stats>}
+ */
+async function statInput(path) {
+  try {
+    return await stat(path);
+  } catch (error) {
+    const code = error && typeof error === "object" && "code" in error ? error.code : "";
+    throw new DataError(path, code === "ENOENT" ? "no such file or folder" : `cannot be read (${code || error})`);
+  }
+}
+
+/**
+ * @param {string} path
+ * @param {number} size
  * @returns {Promise<Uint8Array>}
  */
-async function readHead(path) {
-  let size;
-  try {
-    const info = await stat(path);
-    if (info.isDirectory()) throw new DataError(path, "is a directory, not a NetCDF file");
-    size = info.size;
-  } catch (error) {
-    if (error instanceof DataError) throw error;
-    const code = error && typeof error === "object" && "code" in error ? error.code : "";
-    throw new DataError(path, code === "ENOENT" ? "no such file" : `cannot be read (${code || error})`);
-  }
+async function readHead(path, size) {
   if (size === 0) throw new DataError(path, "is empty (0 bytes), not a NetCDF file");
   const handle = await open(path, "r");
   try {
@@ -89,7 +100,8 @@ function checkSlab(path, variable, start, count) {
 
 /**
  * Opens a NetCDF file of any supported format: NetCDF3 classic (`CDF\x01`), 64-bit offset
- * (`CDF\x02`), 64-bit data / CDF-5 (`CDF\x05`) and NetCDF4 (HDF5). Reads only the header; data is
+ * (`CDF\x02`), 64-bit data / CDF-5 (`CDF\x05`) and NetCDF4 (HDF5), and Zarr v2 or v3 stores (a folder or
+ * an http(s) URL), which read as the NetCDF file xarray would have written. Reads only the header; data is
  * read per hyperslab. Close the file when done.
  *
  * @example
@@ -102,12 +114,7 @@ function checkSlab(path, variable, start, count) {
  * @throws {DataError} when the file is missing, empty, not NetCDF, or its header is broken or truncated
  */
 export async function openNetCDF(path) {
-  const head = await readHead(path);
-  const format = sniff(head);
-  if (format === null) {
-    throw new DataError(path, `not a NetCDF or HDF5 file (starts with ${describeBytes(head)})`);
-  }
-  const raw = format === "netcdf3" ? await openNetCDF3(path) : await openNetCDF4(path);
+  const raw = await openBackEnd(path);
   const byName = new Map(raw.variables.map((variable) => [variable.name, variable]));
 
   /** @param {string} name */
@@ -141,9 +148,11 @@ export async function openNetCDF(path) {
     }
     return decodeToFloat64(await readRaw(name), decodingOf(variable.attributes));
   };
+  const stats = "stats" in raw ? /** @type {{ bytes: number }} */ (raw.stats) : undefined;
   return {
     path,
     format: raw.format,
+    bytesRead: stats && (() => stats.bytes),
     dimensions: raw.dimensions,
     globalAttributes: raw.globalAttributes,
     variables: raw.variables,
@@ -152,4 +161,23 @@ export async function openNetCDF(path) {
     readCoordinate,
     close: raw.close,
   };
+}
+
+/**
+ * The back end for an input: Zarr for a folder or an http(s) URL, else the NetCDF format its first bytes name.
+ * @param {string} path
+ * @returns {Promise<import("./types.js").RawFile>}
+ */
+async function openBackEnd(path) {
+  if (isRemote(path)) return openZarr(path);
+  const info = await statInput(path);
+  if (info.isDirectory()) return openZarr(path);
+  const head = await readHead(path, info.size);
+  const format = sniff(head);
+  if (format === null) {
+    throw new DataError(path, `not a NetCDF or HDF5 file (starts with ${describeBytes(head)})`);
+  }
+  if (format === "grib1") throw new DataError(path, `is GRIB edition 1, which is not read: ${conversionHint(path)}`);
+  if (format === "grib2") return openGRIB2(path);
+  return format === "netcdf3" ? openNetCDF3(path) : openNetCDF4(path);
 }

@@ -33,7 +33,7 @@ export const ROLE_BY_STANDARD_NAME = {
   realization: "ensemble",
 };
 
-/** Lower-cased names used by ERA5, NCEP/NCAR, CMIP, GRIB conversions and WRF post-processing. */
+/** Lower-cased names used by ERA5 (CDS and ARCO-ERA5), NCEP/NCAR, CMIP, GRIB conversions and WRF post-processing. */
 /** @type {Readonly<Record<string, Role>>} */
 export const ROLE_BY_NAME = {
   u: "u",
@@ -42,20 +42,24 @@ export const ROLE_BY_NAME = {
   u100: "u",
   ua: "u",
   ugrd: "u",
+  u_component_of_wind: "u",
   v: "v",
   vwnd: "v",
   v10: "v",
   v100: "v",
   va: "v",
   vgrd: "v",
+  v_component_of_wind: "v",
   omega: "omega",
   wap: "omega",
+  vertical_velocity: "omega",
   wa: "w",
   ws: "speed",
   speed: "speed",
   wspd: "speed",
   si10: "speed",
   z: "geopotential",
+  geopotential: "geopotential",
   hgt: "geopotential-height",
   zg: "geopotential-height",
   gh: "geopotential-height",

@@ -39,7 +39,7 @@
  * already checked against the variable's shape.
  * @typedef {object} RawFile
  * @property {string} path
- * @property {"netcdf3-classic" | "netcdf3-64bit-offset" | "netcdf3-64bit-data" | "netcdf4"} format
+ * @property {"netcdf3-classic" | "netcdf3-64bit-offset" | "netcdf3-64bit-data" | "netcdf4" | "zarr-v2" | "zarr-v3" | "grib2"} format
  * @property {Dimension[]} dimensions
  * @property {Record<string, AttributeValue>} globalAttributes
  * @property {Variable[]} variables
@@ -67,6 +67,8 @@
  *   (`scale_factor`, `add_offset`) is applied
  * @property {(name: string) => Promise<Float64Array>} readCoordinate
  *   a whole 1-D variable, packed values decoded, in float64 (int64 seconds stay exact)
+ * @property {() => number} [bytesRead] for a Zarr store, the chunk and metadata bytes read so far
+ *   (a NetCDF file's input is its size)
  * @property {() => Promise<void>} close
  */
 

@@ -2,10 +2,10 @@
 // npm run fuzz [-- --cases N --seed S]: the long fuzz run of typhoon-tiles
 // (the unit suite runs a shorter one). Prints the outcome counts and writes
 // them to docs/bench/fuzz.json; a failing case is replayed with the same seed.
-import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { mkdirSync, writeFileSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { FUZZ_FIXTURES } from "../../support/fuzz/fixtures.js";
+import { FUZZ_FIXTURES, FUZZ_GRIB2_FIXTURES, FUZZ_STORES, loadFuzzInputs } from "../../support/fuzz/fixtures.js";
 import { runFuzz } from "../../support/fuzz/runner.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
@@ -15,15 +15,13 @@ const argument = (/** @type {string} */ name, /** @type {number} */ fallback) =>
 };
 const count = argument("--cases", 5000);
 const seed = argument("--seed", 20170823);
-const files = FUZZ_FIXTURES.map((name) => ({
-  name,
-  bytes: new Uint8Array(readFileSync(path.join(ROOT, "test/fixtures", name))),
-}));
+const files = loadFuzzInputs(path.join(ROOT, "test/fixtures"));
 const started = performance.now();
 const result = await runFuzz(files, { count, seed, timeBoundMs: 10_000 });
 const summary = {
   date: new Date().toISOString(),
-  fixtures: FUZZ_FIXTURES,
+  fixtures: [...FUZZ_FIXTURES, ...FUZZ_GRIB2_FIXTURES],
+  stores: FUZZ_STORES,
   seconds: (performance.now() - started) / 1000,
   ...result,
 };

@@ -1,6 +1,7 @@
 // @ts-check
 // npm run bench:tiles — input throughput and peak memory of `typhoon-tiles build`
-// on synthetic Hato files of a few hundred MB (regional) and a few GB (global), NetCDF3 and NetCDF4.
+// on synthetic Hato files of a few hundred MB (regional) and a few GB (global), NetCDF3 and NetCDF4,
+// and on a Zarr store in ARCO-ERA5's layout read over HTTP (test/bench/tiles/zarr-case.js).
 // Writes docs/bench/tiles.json and docs/bench/tiles.md.
 //
 // Each build runs in its own process (test/bench/tiles/measure-build.js) so its peak
@@ -11,6 +12,7 @@ import { mkdirSync, rmSync, statSync, writeFileSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import { measureZarrCase } from "./zarr-case.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const BIN = path.join(ROOT, "data-tools/cli/bin.js");
@@ -82,6 +84,7 @@ function run(args, label) {
   return { seconds, stdout: result.stdout, stderr: result.stderr };
 }
 
+/** @type {Record<string, any>[]} */
 const results = [];
 for (const benchCase of CASES) {
   for (const format of FORMATS) {
@@ -113,6 +116,14 @@ for (const benchCase of CASES) {
   }
 }
 
+/** @type {Awaited<ReturnType<typeof measureZarrCase>> | undefined} */
+let zarr;
+if (!quick) {
+  zarr = await measureZarrCase(workDir, { keep });
+  results.push(zarr);
+  console.log(`bench:tiles: ${JSON.stringify(zarr)}`);
+}
+
 const machine = `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, Node ${process.version}`;
 mkdirSync(path.join(ROOT, "docs/bench"), { recursive: true });
 writeFileSync(
@@ -139,6 +150,18 @@ writeFileSync(
     "| --- | --- | --- | --- | --- | --- |",
     ...rows,
     "",
+    ...(zarr
+      ? [
+          "The Zarr row is a store in ARCO-ERA5's layout (global 0.25°, 37 levels, 48 hourly steps; u, v and omega, each",
+          "hour of each variable one chunk of 1 × 37 × 721 × 1440 float32 compressed with Blosc LZ4 and byte shuffle;",
+          `${zarr.storeMB.toFixed(0)} MB of chunks), written by test/bench/tiles/arco-store.js and served over HTTP from the bench`,
+          "process. The build is Hato's crop (105–135° E, 10–35° N) of the second day, from the store's URL; input MB is",
+          "the bytes the server sent. Goals: at least 30 MB/s of chunk bytes, peak RSS under 400 MB, no chunk outside the",
+          `selection. Chunks read: ${zarr.chunksRead} (${zarr.chunksDistinct} distinct) of the store's ${zarr.chunksInStore}, ${zarr.chunksOutsideSelection} outside the 24 hours asked for;`,
+          `${zarr.requests} HTTP requests in all.`,
+          "",
+        ]
+      : []),
   ].join("\n"),
 );
 console.log("bench:tiles: wrote docs/bench/tiles.json and docs/bench/tiles.md");

@@ -57,7 +57,7 @@ export const MUTATIONS = {
 
 /**
  * The cases of one run: `count` mutations of the given files, cycling through files and kinds.
- * @param {{ name: string, bytes: Uint8Array }[]} files
+ * @param {{ name: string, bytes: Uint8Array, store?: { root: string, target: string } }[]} files
  * @param {number} count
  * @param {number} seed
  */
@@ -67,6 +67,6 @@ export function* fuzzCases(files, count, seed) {
   for (let index = 0; index < count; index++) {
     const file = files[index % files.length];
     const kind = kinds[Math.floor(index / files.length) % kinds.length];
-    yield { index, file: file.name, kind, bytes: MUTATIONS[kind](file.bytes, random) };
+    yield { index, file: file.name, kind, bytes: MUTATIONS[kind](file.bytes, random), store: file.store };
   }
 }

@@ -5,7 +5,7 @@
 // trace) or exit 0 with a complete tile set; it fails on an internal error
 // (exit 70), a thrown exception, a partial output, a leftover temporary
 // folder, or a run slower than the time bound.
-import { existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync } from "node:fs";
+import { cpSync, existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { main } from "../../../data-tools/cli/main.js";
@@ -49,7 +49,7 @@ async function completeTileSet(tilesDir) {
 }
 
 /**
- * @param {{ name: string, bytes: Uint8Array }[]} files
+ * @param {{ name: string, bytes: Uint8Array, store?: { root: string, target: string } }[]} files
  * @param {{ count: number, seed: number, timeBoundMs: number }} options
  */
 export async function runFuzz(files, { count, seed, timeBoundMs }) {
@@ -71,8 +71,13 @@ export async function runFuzz(files, { count, seed, timeBoundMs }) {
     for (const testCase of fuzzCases(files, count, seed)) {
       byKind[testCase.kind] = (byKind[testCase.kind] ?? 0) + 1;
       const caseDir = path.join(work, `case-${testCase.index}`);
-      const input = path.join(work, `case-${testCase.index}.nc`);
-      writeFileSync(input, testCase.bytes);
+      const input = path.join(work, `case-${testCase.index}${testCase.store ? ".zarr" : ".nc"}`);
+      if (testCase.store) {
+        cpSync(testCase.store.root, input, { recursive: true });
+        writeFileSync(path.join(input, testCase.store.target), testCase.bytes);
+      } else {
+        writeFileSync(input, testCase.bytes);
+      }
       const out = path.join(caseDir, "tiles");
       for (const command of ["inspect", "build"]) {
         const argv = command === "inspect" ? ["inspect", input] : ["build", input, "--out", out];
@@ -95,7 +100,7 @@ export async function runFuzz(files, { count, seed, timeBoundMs }) {
         else outcomes[result.code === 0 ? "build: valid tile set" : "build: clear error"]++;
       }
       rmSync(caseDir, { recursive: true, force: true });
-      rmSync(input, { force: true });
+      rmSync(input, { recursive: true, force: true });
     }
   } finally {
     rmSync(work, { recursive: true, force: true });

@@ -236,7 +236,9 @@ describe("typhoon-tiles build: bad input is one line and a non-zero exit", () =>
   test("--help lists the options", async () => {
     const io = quiet();
     await run(["--help"], io);
-    expect(io.lines.join("")).toMatch(/^usage: typhoon-tiles build FILE\.\.\. --out DIR \[options\]/);
+    expect(io.lines.join("")).toMatch(
+      /^usage: typhoon-tiles build INPUT\.\.\. --out DIR \[options\] {3}\(NetCDF or GRIB2 files, Zarr folders or URLs\)/,
+    );
     expect(io.lines.join("")).toMatch(/--time-step HOURS/);
   });
 });

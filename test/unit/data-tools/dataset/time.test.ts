@@ -42,6 +42,12 @@ describe("CF time units", () => {
     expect(parseReferenceDate("0001-01-01")).toBe(Date.UTC(2000, 0, 1) - 730119 * 86_400_000);
   });
 
+  test("a value outside any calendar date (a corrupted coordinate, found by the Zarr fuzz) is refused", () => {
+    expect(() => cfTimesToMs([0, 3e12], "hours since 1900-01-01", undefined, "t.zarr", "time")).toThrow(
+      't.zarr: time coordinate "time" has 3000000000000 hours since 1900-01-01 at index 1, outside any calendar date',
+    );
+  });
+
   test("float noise in hours does not reach the ISO string", () => {
     expect(iso(cfTimesToMs([6.0000000001], "hours since 2017-08-22", undefined, "a.nc", "time"))).toEqual([
       "2017-08-22T06:00:00Z",

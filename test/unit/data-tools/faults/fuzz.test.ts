@@ -1,4 +1,4 @@
-// Mutated NetCDF3 and NetCDF4 files through `inspect` and `build`: every case
+// Mutated NetCDF3 and NetCDF4 files and Zarr stores through `inspect` and `build`: every case
 // ends in a clear one-line error or a complete tile set, within a time bound,
 // never an internal error, a stack trace or a partial output. The long run is
 // `npm run fuzz` (5000 cases); FUZZ_CASES and FUZZ_SEED replay any run here.
@@ -8,7 +8,7 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { jest } from "@jest/globals";
 import { main } from "../../../../data-tools/cli/main.js";
-import { FUZZ_FIXTURES } from "../../../support/fuzz/fixtures.js";
+import { FUZZ_FIXTURES, loadFuzzInputs } from "../../../support/fuzz/fixtures.js";
 import { fuzzCases } from "../../../support/fuzz/cases.js";
 import { runFuzz } from "../../../support/fuzz/runner.js";
 
@@ -16,8 +16,8 @@ const FIXTURES = fileURLToPath(new URL("../../../fixtures", import.meta.url));
 const CASES = Number(process.env.FUZZ_CASES ?? 200);
 const SEED = Number(process.env.FUZZ_SEED ?? 20170823);
 
-test(`${CASES} mutated files (seed ${SEED}) all end in a clear error or a valid tile set`, async () => {
-  const files = FUZZ_FIXTURES.map((name) => ({ name, bytes: new Uint8Array(readFileSync(path.join(FIXTURES, name))) }));
+test(`${CASES} mutated files and stores (seed ${SEED}) all end in a clear error or a valid tile set`, async () => {
+  const files = loadFuzzInputs(FIXTURES);
   const result = await runFuzz(files, { count: CASES, seed: SEED, timeBoundMs: 10_000 });
   expect(result.failures).toEqual([]);
   // Both kinds of outcome occur: the mutations are neither all fatal nor all harmless.

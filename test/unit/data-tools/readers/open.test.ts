@@ -41,10 +41,13 @@ describe("openNetCDF format sniffing", () => {
     await expectDataError(openNetCDF(path), /page\.nc: not a NetCDF or HDF5 file \(starts with "<!DOCTYP"\)$/);
   });
 
-  it("rejects a missing file, a directory and an empty file", async () => {
-    await expectDataError(openNetCDF(join(dir, "absent.nc")), /absent\.nc: no such file$/);
+  it("rejects a missing file, a folder that is no Zarr store and an empty file", async () => {
+    await expectDataError(openNetCDF(join(dir, "absent.nc")), /absent\.nc: no such file or folder$/);
     await mkdir(join(dir, "folder.nc"));
-    await expectDataError(openNetCDF(join(dir, "folder.nc")), /folder\.nc: is a directory/);
+    await expectDataError(
+      openNetCDF(join(dir, "folder.nc")),
+      /folder\.nc: has no Zarr metadata \(no zarr\.json, \.zmetadata or \.zgroup in this folder\)$/,
+    );
     await writeFile(join(dir, "empty.nc"), "");
     await expectDataError(openNetCDF(join(dir, "empty.nc")), /empty\.nc: is empty \(0 bytes\)/);
   });
