@@ -53,6 +53,12 @@ const FLAGS = {
   },
   step: { type: "number", description: "hours between times", valueName: "HOURS", default: SAMPLE_DEFAULTS.stepHours },
   format: { type: "string", description: FORMATS.join(" | "), valueName: "FORMAT", default: SAMPLE_DEFAULTS.format },
+  packing: {
+    type: "string",
+    description: "float (float32) | int16 (scale_factor/add_offset, as the CDS's legacy NetCDF)",
+    valueName: "PACKING",
+    default: "float",
+  },
   force: SHARED_FLAGS.force,
 };
 
@@ -127,6 +133,8 @@ function sampleOptions(values) {
   if (typeof values.out !== "string" || values.out === "") throw usageError("--out FILE.nc is required");
   if (!FORMATS.includes(values.format))
     throw usageError(`--format must be one of ${FORMATS.join(", ")}, got "${values.format}"`);
+  if (values.packing !== "float" && values.packing !== "int16")
+    throw usageError(`--packing must be float or int16, got "${values.packing}"`);
   const bbox = parseBbox(values.bbox);
   checkResolution(values.resolution, bbox);
   const startMs = parseTime(values.start, "start");
@@ -151,6 +159,7 @@ function sampleOptions(values) {
     endMs,
     stepHours,
     format: /** @type {import("../synth/sample.js").SampleFormat} */ (values.format),
+    packing: /** @type {"float" | "int16"} */ (values.packing),
   };
 }
 

@@ -7,7 +7,7 @@
 import { open, readdir } from "node:fs/promises";
 import path from "node:path";
 import { DataError } from "../errors.js";
-import { takeBuffer } from "./buffer-pool.js";
+import { giveBack, takeBuffer } from "./buffer-pool.js";
 
 /**
  * Each default can also be set by the environment (TYPHOON_TILES_HTTP_CONCURRENCY, _RETRIES, _TIMEOUT_MS,
@@ -44,8 +44,8 @@ import { takeBuffer } from "./buffer-pool.js";
  * @property {(key: string, context?: ReadContext) => Promise<Uint8Array | undefined>} get
  * @property {(key: string, range: RangeQuery, context?: ReadContext) => Promise<Uint8Array | undefined>} getRange
  * @property {<T>(key: string, consume: (parts: AsyncIterable<Uint8Array>) => Promise<T>, context?: ReadContext) => Promise<T>} stream
- *   hands a chunk's bytes to `consume` as they arrive (one block at a time, not the whole chunk); over HTTP a
- *   connection lost midway is retried from the start
+ *   hands a chunk's bytes to `consume`: from a folder as they are read (a megabyte at a time, not the whole
+ *   chunk); over HTTP in one pooled buffer, a connection lost midway retried from the start
  * @property {(prefix: string) => Promise<string[] | null>} list names directly under a key prefix; null where
  *   the store cannot be listed (HTTP)
  */
@@ -272,17 +272,17 @@ function httpSource(base, options) {
       await response.body?.cancel();
       return { status: response.status };
     }
-    if (!consume || !response.body) return { status: response.status, bytes: await body(response) };
-    const parts = /** @type {AsyncIterable<Uint8Array>} */ (/** @type {unknown} */ (response.body))[
-      Symbol.asyncIterator
-    ]();
+    const bytes = await body(response);
+    if (!consume) return { status: response.status, bytes };
+    // The body goes whole into a pooled buffer, then to the decoder: the next chunk reuses the buffer, so a
+    // chunk's compressed bytes need no new allocation (its parts as they arrive are dropped at once).
     try {
-      return { status: response.status, consumed: { value: await consume({ [Symbol.asyncIterator]: () => parts }) } };
+      return { status: response.status, consumed: { value: await consume(onePart(bytes)) } };
     } catch (error) {
       // The consumer's own failure (a corrupted chunk) is not the network's: no retry.
-      throw error instanceof StreamBroken ? error : new NotRetried(error);
+      throw new NotRetried(error);
     } finally {
-      await parts.return?.();
+      giveBack(bytes);
     }
   }
 
@@ -352,6 +352,14 @@ function httpSource(base, options) {
       return null;
     },
   };
+}
+
+/**
+ * @param {Uint8Array} bytes
+ * @returns {AsyncIterable<Uint8Array>}
+ */
+async function* onePart(bytes) {
+  yield bytes;
 }
 
 /** A consumer's error carried past the retry loop unchanged. */

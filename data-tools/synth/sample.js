@@ -23,6 +23,8 @@ import { writeNetcdf4 } from "./netcdf4-writer.js";
  * @property {number} endMs last time, UTC ms (included when a whole number of steps from the start)
  * @property {number} stepHours whole hours between times
  * @property {SampleFormat} format
+ * @property {"float" | "int16"} [packing] how the fields are stored: float32 (default), or int16 with
+ *   `scale_factor`/`add_offset` as the CDS delivered ERA5 until 2024
  * @property {string} [history] the file's `history` attribute (the command that made it)
  */
 
@@ -82,22 +84,38 @@ export function sampleGrid(options) {
 /** @param {string} value */
 const text = (value) => /** @type {const} */ ({ type: "char", value });
 
-/** The four-dimensional variables: name, attributes and which model output fills them. */
+/**
+ * The four-dimensional variables: name, attributes, which model output fills them, and the range an int16
+ * packing covers. The legacy CDS chose each file's scale from its data range; a fixed physical range keeps the
+ * writer one pass (records are computed as they are written) at a step still finer than ERA5's own precision.
+ */
 const FIELDS = /** @type {const} */ ([
-  ["z", "Geopotential", "m**2 s**-2", "geopotential", "geopotentialM2PerS2"],
-  ["t", "Temperature", "K", "air_temperature", "temperatureK"],
-  ["u", "U component of wind", "m s**-1", "eastward_wind", "uMps"],
-  ["v", "V component of wind", "m s**-1", "northward_wind", "vMps"],
-  ["w", "Vertical velocity", "Pa s**-1", "lagrangian_tendency_of_air_pressure", "omegaPaPerS"],
+  ["z", "Geopotential", "m**2 s**-2", "geopotential", "geopotentialM2PerS2", [-10_000, 500_000]],
+  ["t", "Temperature", "K", "air_temperature", "temperatureK", [150, 350]],
+  ["u", "U component of wind", "m s**-1", "eastward_wind", "uMps", [-150, 150]],
+  ["v", "V component of wind", "m s**-1", "northward_wind", "vMps", [-150, 150]],
+  ["w", "Vertical velocity", "Pa s**-1", "lagrangian_tendency_of_air_pressure", "omegaPaPerS", [-30, 30]],
 ]);
+
+/** int16 codes of a packed variable: 65532 steps across its range, so none lands on the fill code −32767. */
+const PACKED_FILL = -32767;
+
+/**
+ * @param {readonly [number, number]} range
+ * @returns {{ scale: number, offset: number }}
+ */
+function packingOf([low, high]) {
+  return { scale: (high - low) / 65532, offset: (high + low) / 2 };
+}
 
 /**
  * The file's dimensions, variables and attributes.
  * @param {SampleGrid} grid
  * @param {string} history
+ * @param {"float" | "int16"} [packing]
  * @returns {NcSchema}
  */
-export function sampleSchema(grid, history) {
+export function sampleSchema(grid, history, packing = "float") {
   const attributes = (/** @type {Record<string, string>} */ values) =>
     Object.entries(values).map(([name, value]) => ({ name, ...text(value) }));
   const fourD = ["time", "level", "latitude", "longitude"];
@@ -144,12 +162,24 @@ export function sampleSchema(grid, history) {
           calendar: "gregorian",
         }),
       },
-      ...FIELDS.map(([name, longName, units, standardName]) => ({
-        name,
-        type: /** @type {const} */ ("float"),
-        dimensions: fourD,
-        attributes: attributes({ units, long_name: longName, standard_name: standardName }),
-      })),
+      ...FIELDS.map(([name, longName, units, standardName, , range]) => {
+        const described = attributes({ units, long_name: longName, standard_name: standardName });
+        if (packing === "float")
+          return { name, type: /** @type {const} */ ("float"), dimensions: fourD, attributes: described };
+        const { scale, offset } = packingOf(range);
+        return {
+          name,
+          type: /** @type {const} */ ("short"),
+          dimensions: fourD,
+          attributes: [
+            { name: "scale_factor", type: /** @type {const} */ ("double"), value: [scale] },
+            { name: "add_offset", type: /** @type {const} */ ("double"), value: [offset] },
+            { name: "_FillValue", type: /** @type {const} */ ("short"), value: [PACKED_FILL] },
+            { name: "missing_value", type: /** @type {const} */ ("short"), value: [PACKED_FILL] },
+            ...described,
+          ],
+        };
+      }),
     ],
   };
 }
@@ -158,12 +188,15 @@ export function sampleSchema(grid, history) {
  * The records, one per time, computed when pulled. The arrays are reused from
  * one record to the next, so memory stays one time step.
  * @param {SampleGrid} grid
+ * @param {"float" | "int16"} [packing]
  * @returns {Generator<Record<string, NcData>>}
  */
-export function* sampleRecords(grid) {
+export function* sampleRecords(grid, packing = "float") {
   const { longitudesDeg, latitudesDeg, levelsHpa } = grid;
   const cellCount = levelsHpa.length * latitudesDeg.length * longitudesDeg.length;
   const arrays = FIELDS.map(() => new Float32Array(cellCount));
+  const packed = packing === "int16" ? FIELDS.map(() => new Int16Array(cellCount)) : undefined;
+  const packings = FIELDS.map((field) => packingOf(field[5]));
   const time = new Int32Array(1);
   for (const timeMs of grid.timesMs) {
     const storm = hatoStormAt(timeMs);
@@ -178,7 +211,17 @@ export function* sampleRecords(grid) {
       }
     }
     time[0] = Math.round((timeMs - EPOCH_1900_MS) / HOUR_MS);
-    yield Object.fromEntries([["time", time], ...FIELDS.map((field, index) => [field[0], arrays[index]])]);
+    if (packed) {
+      FIELDS.forEach((_, index) => {
+        const { scale, offset } = packings[index];
+        const [values, codes] = [arrays[index], packed[index]];
+        for (let at = 0; at < cellCount; at++) {
+          codes[at] = Math.max(-32766, Math.min(32766, Math.round((values[at] - offset) / scale)));
+        }
+      });
+    }
+    const stored = packed ?? arrays;
+    yield Object.fromEntries([["time", time], ...FIELDS.map((field, index) => [field[0], stored[index]])]);
   }
 }
 
@@ -193,14 +236,14 @@ export function* sampleRecords(grid) {
  */
 export async function writeSample(path, options) {
   const grid = sampleGrid(options);
-  const schema = sampleSchema(grid, options.history ?? "typhoon-tiles synth");
+  const schema = sampleSchema(grid, options.history ?? "typhoon-tiles synth", options.packing);
   const content = {
     fixed: {
       longitude: Float32Array.from(grid.longitudesDeg),
       latitude: Float32Array.from(grid.latitudesDeg),
       level: Int32Array.from(grid.levelsHpa),
     },
-    records: sampleRecords(grid),
+    records: sampleRecords(grid, options.packing),
   };
   if (options.format === "netcdf4") await writeNetcdf4(path, schema, content);
   else

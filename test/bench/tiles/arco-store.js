@@ -7,6 +7,7 @@
 // about as much as real float32 fields (1.2–1.5×) rather than to nothing.
 import { mkdirSync, rmSync, writeFileSync } from "node:fs";
 import path from "node:path";
+import { fileURLToPath } from "node:url";
 import Blosc from "numcodecs/blosc";
 
 export const ARCO_LEVELS_HPA = [
@@ -194,4 +195,11 @@ function writeArray(store, name, key, values) {
   const file = path.join(store, name, ...key.split("/"));
   mkdirSync(path.dirname(file), { recursive: true });
   writeFileSync(file, new Uint8Array(values.buffer));
+}
+
+// node arco-store.js STORE FIRST_HOUR_ISO HOURS: writes the store and prints {"chunkBytes": …} (for zarr-case.js).
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const [store, firstHour, hours] = process.argv.slice(2);
+  const result = await writeArcoStore(store, { firstHour: new Date(firstHour), hours: Number(hours) });
+  process.stdout.write(`${JSON.stringify(result)}\n`);
 }

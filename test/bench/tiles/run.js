@@ -22,10 +22,13 @@ const workDir = process.env.TYPHOON_BENCH_DIR ?? path.join(os.tmpdir(), "cesium-
 mkdirSync(workDir, { recursive: true });
 
 const LEVELS = "1000,975,950,925,900,850,800,700,600,500,400,300,250,200";
+const LEGACY_LEVELS =
+  "1000,975,950,925,900,875,850,825,800,775,750,700,650,600,550,500,450,400,350,300,250,225,200,175,150,125,100";
 /**
  * Synthetic inputs. The 2 GB case is a near-global domain at 0.25° so one time
  * step is large (about 180 MB of float32 for u, v, w, z), as a user's global
  * ERA5 download would be; the 100 MB case is the Hato region over many hours.
+ * @type {{ name: string, args: string[], formats?: { name: string, synth: string, packing?: string }[] }[]}
  */
 const CASES = [
   {
@@ -49,6 +52,25 @@ const CASES = [
     ? []
     : [
         {
+          // ERA5 as the CDS delivered it until 2024 for a long storm: int16-packed, record dimension time, hourly.
+          name: "legacy",
+          formats: [{ name: "netcdf3-int16", synth: "netcdf3-64bit", packing: "int16" }],
+          args: [
+            "--bbox",
+            "105,10,135,35",
+            "--resolution",
+            "0.25",
+            "--levels",
+            LEGACY_LEVELS,
+            "--start",
+            "2017-08-01T00:00:00Z",
+            "--end",
+            "2017-09-04T03:00:00Z",
+            "--step",
+            "1",
+          ],
+        },
+        {
           name: "global",
           args: [
             "--bbox",
@@ -67,6 +89,7 @@ const CASES = [
         },
       ]),
 ];
+/** @type {{ name: string, synth: string, packing?: string }[]} */
 const FORMATS = [
   { name: "netcdf3", synth: "netcdf3-64bit" },
   { name: "netcdf4", synth: "netcdf4" },
@@ -87,12 +110,13 @@ function run(args, label) {
 /** @type {Record<string, any>[]} */
 const results = [];
 for (const benchCase of CASES) {
-  for (const format of FORMATS) {
+  for (const format of benchCase.formats ?? FORMATS) {
     const input = path.join(workDir, `${benchCase.name}.${format.name}.nc`);
     const out = path.join(workDir, `${benchCase.name}.${format.name}.tiles`);
     rmSync(out, { recursive: true, force: true });
     console.log(`bench:tiles: writing ${path.basename(input)}`);
-    run([BIN, "synth", "--out", input, "--format", format.synth, "--force", ...benchCase.args], "synth");
+    const packing = format.packing ? ["--packing", format.packing] : [];
+    run([BIN, "synth", "--out", input, "--format", format.synth, ...packing, "--force", ...benchCase.args], "synth");
     const inputBytes = statSync(input).size;
     console.log(`bench:tiles: building tiles from ${(inputBytes / 1e6).toFixed(0)} MB`);
     const measured = run(
@@ -144,7 +168,16 @@ writeFileSync(
     "file size over the build's wall time; peak RSS is the build process's maximum resident set size.",
     "Goals: peak RSS that does not grow with the file size (under 400 MB for the 2 GB files), at least 30 MB/s of input on one core.",
     "The regional input is 95–145° E, 0–40° N at 0.25°, 14 levels, 3-hourly for 4.5 days; the global one 180° W–180° E, 80° S–80° N",
-    "at 0.25°, 14 levels, 6-hourly for 2.75 days (one time step of one variable is 52 MB of float32).",
+    "at 0.25°, 14 levels, 6-hourly for 2.75 days (one time step of one variable is 52 MB of float32). The legacy input is ERA5 as",
+    "the CDS delivered it until 2024 for a month-long storm: NetCDF3 64-bit offset, z t u v w int16-packed, record dimension time,",
+    "820 hourly steps of 121 × 101 × 27 (105–135° E, 10–35° N); its goal is 30 MB/s on this 2-core machine. The build reads four of",
+    "its five variables (t is not tiled), so of its file rate four fifths are bytes read:",
+    ...results
+      .filter((r) => r.case === "legacy")
+      .map(
+        (r) =>
+          `${((r.inputMBps * 4) / 5).toFixed(1)} MB/s of the variables read (u, v, w, z) against ${r.inputMBps.toFixed(1)} MB/s of file.`,
+      ),
     "",
     "| input | format | input MB | build s | input MB/s | peak RSS MB |",
     "| --- | --- | --- | --- | --- | --- |",

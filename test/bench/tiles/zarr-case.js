@@ -8,7 +8,6 @@ import { rmSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { serveFolder } from "../../support/zarr-server.js";
-import { writeArcoStore } from "./arco-store.js";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const FIRST_HOUR = new Date(Date.UTC(2017, 7, 21));
@@ -25,13 +24,23 @@ export async function measureZarrCase(workDir, { keep }) {
   const folder = path.join(workDir, "arco");
   const store = path.join(folder, "arco-era5.zarr");
   console.log("bench:tiles: writing an ARCO-layout Zarr store (global 0.25°, 37 levels, 48 hours)");
-  const { chunkBytes } = await writeArcoStore(store, { firstHour: FIRST_HOUR, hours: STORE_HOURS });
+  // Written by a child process, so that the process serving it stays as small as a real server's share of this
+  // machine would be (the writer holds numcodecs' WebAssembly heap, 600 MB; serving from it measured the build
+  // at 545 MB instead of 310 MB, for a reason not found).
+  const written = await runNode([
+    path.join(HERE, "arco-store.js"),
+    store,
+    FIRST_HOUR.toISOString(),
+    String(STORE_HOURS),
+  ]);
+  const { chunkBytes } = JSON.parse(written.trim().split("\n").pop() ?? "{}");
   const server = await serveFolder(folder);
   const out = path.join(workDir, "arco.tiles");
   try {
     console.log(`bench:tiles: building a Hato crop of 24 hours from ${server.url}/arco-era5.zarr`);
     const argv = [path.join(HERE, "measure-build.js"), `${server.url}/arco-era5.zarr`, "--out", out, "--force"];
-    const { maxRssBytes, seconds } = await measure([...argv, "--bbox", HATO_BBOX, "--time", BUILD_TIME]);
+    const measured = await runNode([...argv, "--bbox", HATO_BBOX, "--time", BUILD_TIME]);
+    const { maxRssBytes, seconds } = JSON.parse(measured.trim().split("\n").pop() ?? "{}");
     const chunkReads = server.requests.filter((request) => /\/c\/\d+\/0\/0\/0$/.test(request.key));
     const hoursRead = chunkReads.map((request) => Number(request.key.split("/")[2]));
     const distinct = new Set(chunkReads.map((request) => request.key));
@@ -60,11 +69,11 @@ export async function measureZarrCase(workDir, { keep }) {
 }
 
 /**
- * Runs measure-build.js in a child process without blocking this one (its HTTP server must answer).
+ * Runs a Node script in a child process without blocking this one (its HTTP server must answer); its stdout.
  * @param {string[]} args
- * @returns {Promise<{ maxRssBytes: number, seconds: number }>}
+ * @returns {Promise<string>}
  */
-function measure(args) {
+function runNode(args) {
   return new Promise((resolve, reject) => {
     const child = spawn(process.execPath, args, { stdio: ["ignore", "pipe", "pipe"] });
     let stdout = "";
@@ -72,8 +81,8 @@ function measure(args) {
     child.stdout.on("data", (data) => (stdout += data));
     child.stderr.on("data", (data) => (stderr += data));
     child.on("close", (code) => {
-      if (code !== 0) reject(new Error(`build failed (exit ${code}):\n${stderr}${stdout}`));
-      else resolve(JSON.parse(stdout.trim().split("\n").pop() ?? "{}"));
+      if (code !== 0) reject(new Error(`${path.basename(args[0])} failed (exit ${code}):\n${stderr}${stdout}`));
+      else resolve(stdout);
     });
   });
 }

@@ -87,6 +87,32 @@ describe("typhoon-tiles synth", () => {
     }
   });
 
+  test("--packing int16 writes the legacy CDS's packed shorts, within half a packing step of the float file", async () => {
+    const float = join(folder, "float.nc");
+    const packed = join(folder, "packed.nc");
+    expect(await main(["synth", "--out", float, ...SMALL, ...SMALL_TIMES])).toBe(0);
+    expect(await main(["synth", "--out", packed, "--packing", "int16", ...SMALL, ...SMALL_TIMES])).toBe(0);
+    const { openNetCDF } = await import("../../../../data-tools/readers/open.js");
+    const [a, b] = [await openNetCDF(float), await openNetCDF(packed)];
+    try {
+      for (const name of ["u", "v", "w", "z", "t"]) {
+        const variable = b.variables.find((entry) => entry.name === name)!;
+        expect(variable.type).toBe("short");
+        const scale = variable.attributes.scale_factor as number;
+        const [exact, decoded] = [await a.read(name), await b.read(name)];
+        let worst = 0;
+        for (let i = 0; i < exact.length; i++) worst = Math.max(worst, Math.abs(decoded[i] - exact[i]));
+        expect(worst).toBeLessThanOrEqual(scale / 2 + Math.abs(exact[0]) * 2 ** -23);
+        expect(worst).toBeGreaterThan(0);
+      }
+    } finally {
+      await a.close();
+      await b.close();
+    }
+    expect(await main(["synth", "--out", packed, "--packing", "int8", "--force", ...SMALL])).toBe(2);
+    expect(errors.at(-1)).toMatch(/--packing must be float or int16, got "int8"/);
+  });
+
   test("netCDF-4 output holds the same values, with dimension scales attached", async () => {
     const classic = join(folder, "a.nc");
     const hdf5 = join(folder, "b.nc");
