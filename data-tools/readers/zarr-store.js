@@ -17,7 +17,6 @@ import { giveBack, takeBuffer } from "./buffer-pool.js";
  * @property {number} [retries] further tries after a network error, a time-out, 429 or 5xx (default 4)
  * @property {number} [timeoutMs] for one request, headers and body (default 60 s)
  * @property {number} [backoffMs] before the first retry; doubled before each next one (default 500 ms)
- * @property {typeof fetch} [fetch] for tests
  */
 
 /**
@@ -89,6 +88,14 @@ const MISSING = Symbol("missing");
 
 const METADATA_KEY = /(^|\/)(zarr\.json|\.zarray|\.zattrs|\.zgroup|\.zmetadata)$/;
 
+/**
+ * A key as messages name it: relative to the store's root ("u/c/0/0/0/0").
+ * @param {string} key
+ */
+function keyName(key) {
+  return key.replace(/^\//, "");
+}
+
 /** @param {string} location */
 export function isRemote(location) {
   return /^https?:\/\//i.test(location);
@@ -109,10 +116,10 @@ export function openZarrStore(location, options = {}) {
    * @param {ReadContext | undefined} context
    */
   const account = (key, bytes, context) => {
-    if (context) context.key = key.replace(/^\//, "");
+    if (context) context.key = keyName(key);
     if (bytes === undefined) {
       if (METADATA_KEY.test(key)) return undefined;
-      throw new DataError(location, `chunk "${key.replace(/^\//, "")}" is missing from the store`);
+      throw new DataError(location, `chunk "${keyName(key)}" is missing from the store`);
     }
     stats.requests += 1;
     stats.bytes += bytes.byteLength;
@@ -125,14 +132,13 @@ export function openZarrStore(location, options = {}) {
     get: async (key, context) => account(key, await source.get(key, context?.signal), context),
     getRange: async (key, range, context) => account(key, await source.getRange(key, range, context?.signal), context),
     stream: async (key, consume, context) => {
-      if (context) context.key = key.replace(/^\//, "");
+      if (context) context.key = keyName(key);
       const counted = (/** @type {AsyncIterable<Uint8Array>} */ parts) => {
         stats.requests += 1;
         return consume(guarded(parts, (bytes) => (stats.bytes += bytes)));
       };
       const result = await source.stream(key, counted, context?.signal);
-      if (result === MISSING)
-        throw new DataError(location, `chunk "${key.replace(/^\//, "")}" is missing from the store`);
+      if (result === MISSING) throw new DataError(location, `chunk "${keyName(key)}" is missing from the store`);
       return /** @type {any} */ (result);
     },
     list: source.list,
@@ -146,14 +152,26 @@ export function openZarrStore(location, options = {}) {
 function folderSource(root) {
   /** @param {string} key */
   const file = (key) => path.join(root, ...key.split("/").filter(Boolean));
-  /** @param {unknown} error */
-  const isMissing = (error) => ["ENOENT", "ENOTDIR"].includes(describe(error));
+  /** @param {string} key @param {unknown} error */
+  const unreadable = (key, error) => new DataError(root, `"${keyName(key)}" cannot be read (${describe(error)})`);
+  /**
+   * The open file of a key, or undefined where the store has none.
+   * @param {string} key
+   */
+  const openKey = async (key) => {
+    try {
+      return await open(file(key), "r");
+    } catch (error) {
+      if (["ENOENT", "ENOTDIR"].includes(describe(error))) return undefined;
+      throw unreadable(key, error);
+    }
+  };
   return {
     /** @param {string} key */
     async get(key) {
-      let handle;
+      const handle = await openKey(key);
+      if (!handle) return undefined;
       try {
-        handle = await open(file(key), "r");
         const { size } = await handle.stat();
         const bytes = takeBuffer(size);
         for (let offset = 0; offset < size;) {
@@ -163,21 +181,15 @@ function folderSource(root) {
         }
         return bytes;
       } catch (error) {
-        if (isMissing(error)) return undefined;
-        throw new DataError(root, `"${key.replace(/^\//, "")}" cannot be read (${describe(error)})`);
+        throw unreadable(key, error);
       } finally {
-        await handle?.close();
+        await handle.close();
       }
     },
     /** @param {string} key @param {RangeQuery} range @param {AbortSignal} [_signal] */
     async getRange(key, range, _signal) {
-      let handle;
-      try {
-        handle = await open(file(key), "r");
-      } catch (error) {
-        if (isMissing(error)) return undefined;
-        throw new DataError(root, `"${key.replace(/^\//, "")}" cannot be read (${describe(error)})`);
-      }
+      const handle = await openKey(key);
+      if (!handle) return undefined;
       try {
         const { size } = await handle.stat();
         const [offset, length] =
@@ -185,7 +197,7 @@ function folderSource(root) {
         if (offset < 0 || offset + length > size) {
           throw new DataError(
             root,
-            `"${key.replace(/^\//, "")}" is ${size} bytes; bytes ${offset}..${offset + length} were asked for (truncated shard?)`,
+            `"${keyName(key)}" is ${size} bytes; bytes ${offset}..${offset + length} were asked for (truncated shard?)`,
           );
         }
         const bytes = new Uint8Array(length);
@@ -202,20 +214,13 @@ function folderSource(root) {
      * @returns {Promise<T | typeof MISSING>}
      */
     async stream(key, consume) {
-      let handle;
-      try {
-        handle = await open(file(key), "r");
-      } catch (error) {
-        if (isMissing(error)) return MISSING;
-        throw new DataError(root, `"${key.replace(/^\//, "")}" cannot be read (${describe(error)})`);
-      }
+      const handle = await openKey(key);
+      if (!handle) return MISSING;
       const stream = handle.createReadStream({ highWaterMark: 1 << 20, autoClose: false });
       try {
         return await consume(stream);
       } catch (error) {
-        if (error instanceof StreamBroken)
-          throw new DataError(root, `"${key.replace(/^\//, "")}" cannot be read (${error.message})`);
-        throw error;
+        throw error instanceof StreamBroken ? unreadable(key, error) : error;
       } finally {
         stream.destroy();
         await handle.close();
@@ -248,7 +253,6 @@ function httpSource(base, options) {
   const retries = options.retries ?? fromEnvironment("RETRIES") ?? 4;
   const timeoutMs = options.timeoutMs ?? fromEnvironment("TIMEOUT_MS") ?? 60_000;
   const backoffMs = options.backoffMs ?? fromEnvironment("BACKOFF_MS") ?? 500;
-  const fetchImpl = options.fetch ?? fetch;
   // A query (an Azure SAS token, a signed-URL policy for the whole store) goes with every key.
   const parsed = new URL(base);
   const root = `${parsed.origin}${parsed.pathname.replace(/\/+$/, "")}`;
@@ -264,7 +268,7 @@ function httpSource(base, options) {
    */
   async function once(key, headers, signal, consume) {
     const timeout = AbortSignal.timeout(timeoutMs);
-    const response = await fetchImpl(`${root}${key}${query}`, {
+    const response = await fetch(`${root}${key}${query}`, {
       headers,
       signal: signal ? AbortSignal.any([signal, timeout]) : timeout,
     });
@@ -293,7 +297,7 @@ function httpSource(base, options) {
    * @param {(parts: AsyncIterable<Uint8Array>) => Promise<any>} [consume]
    */
   async function request(key, headers, signal, consume) {
-    const name = key.replace(/^\//, "");
+    const name = keyName(key);
     for (let attempt = 0; ; attempt++) {
       let problem;
       try {

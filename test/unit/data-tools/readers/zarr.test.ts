@@ -156,7 +156,8 @@ describe("Zarr over HTTP", () => {
   afterEach(async () => {
     await server.close();
   });
-  const quick = { retries: 2, backoffMs: 1, timeoutMs: 300 };
+  // Retries without waiting; a request's time limit long enough for any CI machine, except where a time-out is tested.
+  const quick = { retries: 2, backoffMs: 1, timeoutMs: 60_000 };
   const U_CHUNK_1 = "arco-era5-v3.zarr/u_component_of_wind/c/1/0/0/0";
 
   it("fetches the consolidated metadata once and only the chunks a slab needs; counts the bytes", async () => {
@@ -199,7 +200,11 @@ describe("Zarr over HTTP", () => {
     server.faults.set(U_CHUNK_1, { status: 404 });
     await expect(read()).rejects.toThrow(`chunk "u_component_of_wind/c/1/0/0/0" is missing from the store`);
     server.faults.set(U_CHUNK_1, { hang: true });
-    await expect(read()).rejects.toThrow(
+    // The server never answers, so the 0.3 s limit is the event awaited, not a race with the machine's speed.
+    const impatient = await openZarr(`${server.url}/arco-era5-v3.zarr`, { ...quick, timeoutMs: 300 });
+    const impatientU = impatient.variables.find((entry) => entry.name === "u_component_of_wind")!;
+    const readImpatiently = () => impatient.readSlab(impatientU, [1, 0, 0, 0], [1, 1, 1, 1]);
+    await expect(readImpatiently()).rejects.toThrow(
       `"u_component_of_wind/c/1/0/0/0" could not be fetched after 3 tries (last: no answer within 0.3 s)`,
     );
     server.faults.set(U_CHUNK_1, { corrupt: true });
