@@ -140,8 +140,10 @@ export class SimulationPasses {
   private readonly builtSize = { width: 0, height: 0, trailLength: 0 };
   /** The set the queued update pass reads, fixed when it is queued (the pair is swapped before it runs). */
   private stateRead: StateSet | undefined;
-  /** The set the queued update pass writes: the state after the step, which the trail pass copies. */
+  /** The set the queued update pass writes. */
   private stateWrite: StateSet | undefined;
+  /** The set the queued trail pass copies: the state before the step queued after it. */
+  private trailSource: StateSet | undefined;
   private trailSlotOffset = 0;
   private textureWidth = 1;
 
@@ -186,8 +188,8 @@ export class SimulationPasses {
     this.trailCommand = new DrawCommand({
       owner,
       uniformMap: {
-        u_position: tex(() => this.stateWrite?.position),
-        u_state: tex(() => this.stateWrite?.state),
+        u_position: tex(() => this.trailSource?.position),
+        u_state: tex(() => this.trailSource?.state),
         u_slotOffset: () => this.trailSlotOffset,
       },
     });
@@ -237,8 +239,12 @@ export class SimulationPasses {
     return this.updateCommand;
   }
 
-  /** Points the trail pass at `slot`, copying from the set the step queued before it writes. */
+  /**
+   * Points the trail pass at `slot`, copying the current state (`textures.stateRead`): queued before the step, it
+   * stores where the particles are before they move, so a stored point is always one the particle has left.
+   */
   queueTrail(textures: ParticleTextures, slot: number): DrawCommandType {
+    this.trailSource = textures.stateRead;
     this.trailSlotOffset = slot * textures.height;
     this.trailCommand.renderState = this.trailRenderStates[slot];
     this.trailCommand.framebuffer = textures.trailFramebuffer;
@@ -249,6 +255,7 @@ export class SimulationPasses {
   forgetTextures(): void {
     this.stateRead = undefined;
     this.stateWrite = undefined;
+    this.trailSource = undefined;
     this.updateCommand.framebuffer = undefined;
     this.trailCommand.framebuffer = undefined;
   }

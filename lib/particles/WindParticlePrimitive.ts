@@ -279,7 +279,6 @@ export class WindParticlePrimitive {
       draws.push(...this.density.queue(fs.context, textures, this.opts.particleCount));
       this.passes.params.density = this.density.texture;
     }
-    draws.push(this.passes.queueStep(textures));
     this.trailElapsedS += step.dtS;
     const interval = this.opts.trailIntervalS;
     if (this.needsReset || this.trailElapsedS >= interval) {
@@ -288,6 +287,7 @@ export class WindParticlePrimitive {
       this.headSlot = (this.headSlot + 1) % textures.trailLength;
       draws.push(this.passes.queueTrail(textures, this.headSlot));
     }
+    draws.push(this.passes.queueStep(textures));
     this.needsReset = false;
   }
 

@@ -81,7 +81,7 @@ const WHO = "WindParticlePrimitive";
 /** Upper bounds that keep the textures and the draw within WebGL limits. */
 export const PARTICLE_LIMITS = Object.freeze({
   maximumCount: 1 << 20,
-  minimumTrailLength: 2,
+  minimumTrailLength: 1,
   maximumTrailLength: 64,
   /** Spawn levels are passed as a uniform array of this size. */
   maximumLevels: 16,
@@ -200,11 +200,14 @@ export const PARTICLE_OPTIONS: OptionTable<ResolvedParticleOptions, number> = Ob
   seed: integerOption(1, 0, 2 ** 24 - 1),
   /**
    * "ribbon" (head and trail, one triangle strip per particle) or "head" (heads alone, one point sprite per
-   * particle: 0.6 to 0.4 of the ribbon's cost at the shortest trail, docs/performance.md). Rebuilds the draw
+   * particle: 0.75 to 0.6 of the ribbon's cost at the shortest trail, docs/performance.md). Rebuilds the draw
    * shader; the trail ring buffer is kept, so switching back shows the trails at once.
    */
   trailStyle: enumOption<ParticleTrailStyle>("ribbon", PARTICLE_TRAIL_STYLES),
-  /** Stored earlier positions per particle (the trail's points); 2 to 64. Reallocates the trail texture. */
+  /**
+   * Stored earlier positions per particle (the trail's points, each one the particle has left, so as many segments
+   * behind the head); 1 to 64. Reallocates the trail texture.
+   */
   trailLength: integerOption(12, PARTICLE_LIMITS.minimumTrailLength, PARTICLE_LIMITS.maximumTrailLength),
   /** Simulated seconds between stored trail points (0 … 10⁶), so a trail's length does not depend on the frame rate. */
   trailIntervalS: numberOption(120, 0, 1e6),

@@ -14,8 +14,13 @@ import { createFrameTimer, median, rendererName } from "/test/bench/shared/frame
 // The shared helpers above were written for the UMD build and read the global Cesium.
 globalThis.Cesium = Cesium;
 
-/** Our settings: the shortest trail (2 stored points), nearest to the wind layer's one quad per particle. */
-const OURS = { integrator: "rk2", trailLength: 2, widthPx: 1.5, headLengthPx: 3, levels: [0] };
+/**
+ * Our settings for the costs: the library's integrator (rk4) and the shortest trail (1 stored point: the head and
+ * one segment), nearest to the wind layer's one quad per particle.
+ */
+const OURS = { integrator: "rk4", trailLength: 1, widthPx: 1.5, headLengthPx: 3, levels: [0] };
+/** The tracking runs compare steps: ours with rk2, the midpoint rule that the wind layer uses. */
+const TRACKING_INTEGRATOR = "rk2";
 
 /** One level of the field at one time step as cesium-wind-layer takes it; rows run south to north, as ours. */
 async function windData(field, timeIndex, level) {
@@ -268,7 +273,7 @@ export async function runTracking(spec) {
       new CesiumTyphoon.WindParticlePrimitive({
         field,
         particleCount: spec.size * spec.size,
-        integrator: OURS.integrator,
+        integrator: TRACKING_INTEGRATOR,
         speedFactor: 0,
         lifetimeRangeS: [1e9, 1e9],
         dropRatePerHour: 0,

@@ -359,7 +359,7 @@ writeFileSync(
     xLabel: "particles",
     yLabel: "cost per frame (frame − empty frame), ms",
     series: [
-      { name: "ours, ribbon, 2 points", key: "oursMs" },
+      { name: "ours, ribbon, 1 point", key: "oursMs" },
       { name: "ours, heads alone", key: "headsMs" },
       { name: "cesium-wind-layer 0.10.1", key: "theirsMs" },
       { name: `ours, ribbon, ${MATCHED_TRAIL.points} points`, key: "matchedOursMs" },
@@ -411,10 +411,10 @@ const lines = [
   "| wind | the tile set through `TyphoonField`, `levels: [0]`; blends the time steps around the clock time, as it " +
     "always does | u and v of level 0 at 12:00Z from `field.loadVolume`: 101×81, rows south to north (`flipY` " +
     "false), bounds on the outermost grid points (105–130°E, 10–30°N); one time |",
-  `| step | \`clockDriven\`: the clock's ${COST_DT_S} s a frame; \`integrator: "rk2"\`, the scheme theirs uses (the library default is rk4) | ` +
+  `| step | \`clockDriven\`: the clock's ${COST_DT_S} s a frame; \`integrator: "rk4"\`, the library's default (theirs takes a midpoint step; the tracking runs below use our rk2, the same scheme) | ` +
     `\`speedFactor\` ${f(first.theirsOptions.speedFactor, 4)} = 2 · ${COST_DT_S} / (pixelSize + 50), its ` +
     `pixelSize being ${first.theirsPixelSize} here, and its frameRateAdjustment held at 1: ${COST_DT_S} s a frame |`,
-  "| drawing | `trailLength: 2` (the fewest points; theirs draws one quad per particle), " +
+  "| drawing | `trailLength: 1` (the fewest points: the head and one segment; theirs draws one quad per particle), " +
     "`widthPx: 1.5`, `headLengthPx: 3`, colours and opacity: defaults | `lineWidth` " +
     `{${f(first.theirsOptions.lineWidth.min, 2)}, ${f(first.theirsOptions.lineWidth.max, 2)}}, \`lineLength\` ` +
     `{${f(first.theirsOptions.lineLength.min, 1)}, ${f(first.theirsOptions.lineLength.max, 1)}}: a quad 1.5 px ` +
@@ -439,8 +439,8 @@ const lines = [
   "",
   "![cost against count](baseline-particles.svg)",
   "",
-  "At the shortest trail: our ribbon of 2 stored points (a strip of 7 vertices a particle: the head's tip and " +
-    'two sides at each of 3 points) and our heads alone (`trailStyle: "head"`, a point sprite a particle), ' +
+  "At the shortest trail: our ribbon of 1 stored point (a strip of 5 vertices a particle: the head's tip and " +
+    'two sides at each of 2 points) and our heads alone (`trailStyle: "head"`, a point sprite a particle), ' +
     "against theirs reaching as far as our head.",
   "",
   "| particles | ribbon ms | heads ms | theirs ms | theirs / ribbon | theirs / heads | empty frame ms | canvas drawn: ribbon | heads | theirs |",
@@ -544,7 +544,7 @@ const lines = [
     `particles), and ${f(Math.min(...matchedRatios), 2)}–${f(Math.max(...matchedRatios), 2)} with matched trails; ` +
     `our heads alone cost 1/${f(Math.min(...headsRatios), 1)}–1/${f(Math.max(...headsRatios), 1)} of theirs ` +
     "(a ratio below 1 means theirs is faster). It draws less per particle at the shortest trail: one quad (4 vertices, 6 indices) against our strip " +
-    "of 7 vertices (head, and a trail that fades with age), which ours draws through the fusion framebuffer. " +
+    "of 5 vertices (head, and a trail that fades with age), which ours draws through the fusion framebuffer. " +
     "It is no more accurate: after one turn at 1800 s its particles are " +
     `${f(at("theirs", 1800).errorKm.median, 2)} km off against our ${f(at("ours", 1800).errorKm.median, 2)} km, ` +
     `${f(at("theirs", 1800).shiftedErrorKm?.median ?? NaN, 2)} km once its half-cell shift is modelled, so its ` +

@@ -4,8 +4,8 @@
 // particle is back where it started), the GPU's own positions read back; the error is the distance from the start.
 // Accuracy on the sample typhoon: each integrator × time step against RK4 with a 10 s step, particles on rings
 // around the eye (the CPU twin on the field's own tiles).
-// Cost: frame time against particle count per integrator on the sample typhoon with the shortest trail (2, so the
-// simulation's share shows), and the cost of trail length and smoothing at 4,096 particles. Writes
+// Cost: frame time against particle count per integrator on the sample typhoon with the shortest trail (1 point, so
+// the simulation's share shows), and the cost of trail length and smoothing at 4,096 particles. Writes
 // docs/bench/particles.json, particles-accuracy.svg, particles-typhoon.svg, particles-count.svg and particles.md.
 import { mkdirSync, writeFileSync } from "node:fs";
 import os from "node:os";
@@ -26,6 +26,8 @@ const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../.
 const OUT = path.join(ROOT, "docs/bench");
 const quick = process.argv.includes("--quick");
 const INTEGRATORS = ["euler", "rk2", "rk4"];
+/** The fewest stored points: one segment behind the head. */
+const SHORTEST_TRAIL = 1;
 const TURN_S = 48 * 3600;
 const STEPS_S = quick ? [1800, 3600] : [900, 1800, 3600, 7200];
 const TYPHOON_START = "2017-08-22T12:00:00Z";
@@ -45,7 +47,7 @@ const MILLION = quick
   : [{}, ...STYLES].map((style) => ({
       particleCount: 1 << 20,
       integrator: "rk4",
-      trailLength: 2,
+      trailLength: SHORTEST_TRAIL,
       smoothTrails: false,
       ...style,
     }));
@@ -175,10 +177,21 @@ async function costs() {
   const chromium = await launchBrowser();
   const configs = [
     ...COUNTS.flatMap((particleCount) =>
-      INTEGRATORS.map((integrator) => ({ particleCount, integrator, trailLength: 2, smoothTrails: false })),
+      INTEGRATORS.map((integrator) => ({
+        particleCount,
+        integrator,
+        trailLength: SHORTEST_TRAIL,
+        smoothTrails: false,
+      })),
     ),
     ...COUNTS.flatMap((particleCount) =>
-      STYLES.map((style) => ({ particleCount, integrator: "rk4", trailLength: 2, smoothTrails: false, ...style })),
+      STYLES.map((style) => ({
+        particleCount,
+        integrator: "rk4",
+        trailLength: SHORTEST_TRAIL,
+        smoothTrails: false,
+        ...style,
+      })),
     ),
     ...[4, 8, 16, 32].flatMap((trailLength) =>
       [false, true].map((smoothTrails) => ({ particleCount: 4096, integrator: "rk2", trailLength, smoothTrails })),
@@ -252,7 +265,9 @@ const perStepMs = Object.fromEntries(
   INTEGRATORS.map((integrator) => {
     const row = cost.results.find(
       (/** @type {any} */ r) =>
-        r.config.integrator === integrator && r.config.particleCount === 16384 && r.config.trailLength === 2,
+        r.config.integrator === integrator &&
+        r.config.particleCount === 16384 &&
+        r.config.trailLength === SHORTEST_TRAIL,
     );
     return [integrator, row ? ms(row) : NaN];
   }),
@@ -312,7 +327,7 @@ writeFileSync(
       name,
       line: true,
       points: cost.results
-        .filter((/** @type {any} */ r) => r.config.trailLength === 2 && kind(r.config))
+        .filter((/** @type {any} */ r) => r.config.trailLength === SHORTEST_TRAIL && kind(r.config))
         .map((/** @type {any} */ r) => ({ x: r.config.particleCount, y: ms(r) })),
     })),
     logX: true,

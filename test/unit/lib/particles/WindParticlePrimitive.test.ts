@@ -46,7 +46,7 @@ test("invalid options are refused in the constructor and in setOptions, naming t
   expect(() => new WindParticlePrimitive({ field, integrator: "rk5" as never })).toThrow(/integrator must be/);
   expect(() => new WindParticlePrimitive({ field, levels: [3] })).toThrow(/levels must be .* in \[0, 2\]/);
   const particles = new WindParticlePrimitive({ field, particleCount: 64 });
-  expect(() => particles.setOptions({ trailLength: 100 })).toThrow(/trailLength must be an integer in \[2, 64\]/);
+  expect(() => particles.setOptions({ trailLength: 100 })).toThrow(/trailLength must be an integer in \[1, 64\]/);
   // A refused setOptions changes nothing.
   expect(() => particles.setOptions({ widthPx: 3, particleCount: -1 })).toThrow(/particleCount/);
   expect(particles.options.widthPx).toBe(1.5);

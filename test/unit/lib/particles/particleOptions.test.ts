@@ -24,7 +24,7 @@ test.each([
   ["speedFactor", -1, /speedFactor must be a number in \[0, /],
   // Enums list their values as the volume's interpolation does.
   ["integrator", "rk3", /integrator must be one of "euler", "rk2", "rk4", got "rk3"/],
-  ["trailLength", 1, /trailLength must be an integer in \[2, 64\]/],
+  ["trailLength", 0, /trailLength must be an integer in \[1, 64\]/],
   ["trailStyle", "lines", /trailStyle must be one of "ribbon", "head", got "lines"/],
   // The height mapping's one range, shared with the volume (lib/geometry/drawnHeight.ts): 0 is refused.
   ["heightExaggeration", 0, /heightExaggeration must be a number in \[0.001, 10000\], got 0/],
