@@ -192,7 +192,7 @@ export const PARTICLE_OPTIONS: OptionTable<ResolvedParticleOptions, number> = Ob
   heightExaggeration: HEIGHT_EXAGGERATION_OPTION,
   /**
    * "euler" (the paper), "rk2" (midpoint) or "rk4". Changing it rebuilds the update shader. RK4: as cheap as the
-   * others at this count (the draw dominates) and, in the typhoon's core, 4–20 times closer to the true path at the
+   * others at this count (the draw dominates) and, in the typhoon's core, 2.5–50 times closer to the true path at the
    * steps slow frames give (docs/accuracy.md).
    */
   integrator: enumOption<ParticleIntegrator>("rk4", PARTICLE_INTEGRATORS),
