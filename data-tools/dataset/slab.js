@@ -56,11 +56,20 @@ export async function readPlannedSlab(plan, timeIndex) {
     const levelOffsets = levels.map((level) =>
       layout.vertical === -1 ? 0 : (level - levelMin) * strides[layout.vertical],
     );
-    for (let x = run.outStart; x < run.outStart + run.length; x++) {
-      const columnOffset = (columns[x] - run.storageMin) * strides[layout.longitude];
-      for (let z = 0; z < nz; z++) {
-        for (let y = 0; y < ny; y++) {
-          out[x + nx * (y + ny * z)] = block[columnOffset + rowOffsets[y] + levelOffsets[z]];
+    const columnStride = strides[layout.longitude];
+    const firstColumnOffset = (columns[run.outStart] - run.storageMin) * columnStride;
+    // Row by row in output order: where longitude is the stored array's last axis (most files), a row of the run
+    // is one contiguous copy, and otherwise the writes at least run in order.
+    const contiguous = columnStride === 1 && run.direction === 1;
+    const step = run.direction * columnStride;
+    for (let z = 0; z < nz; z++) {
+      for (let y = 0; y < ny; y++) {
+        const from = firstColumnOffset + rowOffsets[y] + levelOffsets[z];
+        const to = run.outStart + nx * (y + ny * z);
+        if (contiguous) {
+          out.set(block.subarray(from, from + run.length), to);
+        } else {
+          for (let i = 0; i < run.length; i++) out[to + i] = block[from + i * step];
         }
       }
     }

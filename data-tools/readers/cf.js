@@ -54,8 +54,53 @@ export function decodingOf(attributes) {
  * @returns {Float32Array}
  */
 export function decodeToFloat32(raw, decoding) {
-  const out = typedArrayKind(raw) === "Float32Array" ? /** @type {Float32Array} */ (raw) : new Float32Array(raw.length);
+  const kind = typedArrayKind(raw);
+  const table = SMALL_INTEGER_OFFSETS[kind];
+  if (table !== undefined) {
+    return decodeByTable(/** @type {Int8Array | Uint8Array | Int16Array | Uint16Array} */ (raw), table, decoding);
+  }
+  const out = kind === "Float32Array" ? /** @type {Float32Array} */ (raw) : new Float32Array(raw.length);
   return /** @type {Float32Array} */ (decodeInto(out, raw, decoding));
+}
+
+/**
+ * Integer types of at most 16 bits (ERA5's packed int16 above all), each with the offset that makes its smallest
+ * value index 0 of a table of its every value.
+ * @type {Record<string, { offset: number, size: number } | undefined>}
+ */
+const SMALL_INTEGER_OFFSETS = {
+  Int8Array: { offset: 128, size: 256 },
+  Uint8Array: { offset: 0, size: 256 },
+  Int16Array: { offset: 32768, size: 65536 },
+  Uint16Array: { offset: 0, size: 65536 },
+};
+
+/** Tables of {@link decodeByTable} by decoding (a file's variables share few), 256 KiB each at most. */
+const decodedTables = new Map();
+const MAXIMUM_DECODED_TABLES = 32;
+
+/**
+ * Packed integers of at most 16 bits, decoded through a table of the float32 value of every stored value (made by
+ * {@link decodeInto}, so the result is the same to the bit): one lookup per value instead of the comparisons and
+ * the multiply-add, which made the decoding of int16-packed ERA5 the largest cost of a build after reading.
+ * @param {Int8Array | Uint8Array | Int16Array | Uint16Array} raw
+ * @param {{ offset: number, size: number }} table
+ * @param {Decoding} decoding
+ */
+function decodeByTable(raw, { offset, size }, decoding) {
+  const { missingRaw, validMinRaw, validMaxRaw, scale, offset: addOffset } = decoding;
+  const key = `${size}|${offset}|${missingRaw.join(",")}|${validMinRaw}|${validMaxRaw}|${scale}|${addOffset}`;
+  let values = decodedTables.get(key);
+  if (values === undefined) {
+    const everyValue = new Float64Array(size);
+    for (let i = 0; i < size; i++) everyValue[i] = i - offset;
+    values = /** @type {Float32Array} */ (decodeInto(new Float32Array(size), everyValue, decoding));
+    if (decodedTables.size >= MAXIMUM_DECODED_TABLES) decodedTables.clear();
+    decodedTables.set(key, values);
+  }
+  const out = new Float32Array(raw.length);
+  for (let index = 0; index < raw.length; index++) out[index] = values[raw[index] + offset];
+  return out;
 }
 
 /**

@@ -113,7 +113,18 @@ export function encodeTilePng(image) {
  */
 export async function encodeTilePngAsync(image) {
   const { depth, rows } = filteredRows(image);
-  return pngFile(image.width, image.height, depth, await deflateAsync(rows, ZLIB_OPTIONS));
+  // One output buffer that holds the whole result: zlib's default of 16 KiB sends the work back to the main thread
+  // after each 16 KiB of output to be queued again, so a busy main thread (cutting the next tiles) held up the pool.
+  const chunkSize = Math.max(MINIMUM_CHUNK_BYTES, zlibBound(rows.length));
+  return pngFile(image.width, image.height, depth, await deflateAsync(rows, { ...ZLIB_OPTIONS, chunkSize }));
+}
+
+/** zlib's own minimum output buffer. */
+const MINIMUM_CHUNK_BYTES = 64;
+
+/** An upper bound of deflate's output for `bytes` of input (zlib's deflateBound for the default window and memory). @param {number} bytes */
+function zlibBound(bytes) {
+  return bytes + (bytes >>> 12) + (bytes >>> 14) + (bytes >>> 25) + 13 + 6;
 }
 
 /**

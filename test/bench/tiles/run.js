@@ -4,20 +4,29 @@
 // and on a Zarr store in ARCO-ERA5's layout read over HTTP (test/bench/tiles/zarr-case.js).
 // Writes docs/bench/tiles.json and docs/bench/tiles.md.
 //
+// `-- --only legacy,zarr` measures just the named cases (regional, legacy, global, zarr) and replaces their rows in
+// docs/bench/tiles.json, keeping the others with the date each was measured.
+//
 // Each build runs in its own process (test/bench/tiles/measure-build.js) so its peak
 // RSS is its own. Files are written to $TYPHOON_BENCH_DIR (default: a folder
 // in the OS temp dir) and deleted afterwards unless --keep is given.
 import { spawnSync } from "node:child_process";
-import { mkdirSync, rmSync, statSync, writeFileSync } from "node:fs";
+import { existsSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import { writeMarkdown } from "../shared/markdown.js";
 import { measureZarrCase } from "./zarr-case.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const BIN = path.join(ROOT, "data-tools/cli/bin.js");
 const keep = process.argv.includes("--keep");
 const quick = process.argv.includes("--quick");
+const onlyAt = process.argv.indexOf("--only");
+/** The cases to measure (undefined: all of them). */
+const only = onlyAt === -1 ? undefined : new Set((process.argv[onlyAt + 1] ?? "").split(","));
+/** The --only name of a result row: its case, "zarr" for the Zarr row. @param {Record<string, any>} row */
+const caseOf = (row) => (String(row.format).startsWith("zarr") ? "zarr" : row.case);
 const workDir = process.env.TYPHOON_BENCH_DIR ?? path.join(os.tmpdir(), "cesium-typhoon-bench");
 mkdirSync(workDir, { recursive: true });
 
@@ -107,9 +116,15 @@ function run(args, label) {
   return { seconds, stdout: result.stdout, stderr: result.stderr };
 }
 
+const CASE_NAMES = [...CASES.map((c) => c.name), "zarr"];
+const unknown = [...(only ?? [])].filter((name) => !CASE_NAMES.includes(name));
+if (unknown.length > 0)
+  throw new Error(`bench:tiles: --only ${unknown.join(",")}: the cases are ${CASE_NAMES.join(", ")}`);
+const measures = (/** @type {string} */ name) => only === undefined || only.has(name);
+const measuredOn = new Date().toISOString();
 /** @type {Record<string, any>[]} */
 const results = [];
-for (const benchCase of CASES) {
+for (const benchCase of CASES.filter((c) => measures(c.name))) {
   for (const format of benchCase.formats ?? FORMATS) {
     const input = path.join(workDir, `${benchCase.name}.${format.name}.nc`);
     const out = path.join(workDir, `${benchCase.name}.${format.name}.tiles`);
@@ -125,6 +140,7 @@ for (const benchCase of CASES) {
     );
     const { maxRssBytes, seconds } = JSON.parse(measured.stdout.trim().split("\n").pop() ?? "{}");
     results.push({
+      date: measuredOn,
       case: benchCase.name,
       format: format.name,
       inputMB: inputBytes / 1e6,
@@ -140,61 +156,67 @@ for (const benchCase of CASES) {
   }
 }
 
-/** @type {Awaited<ReturnType<typeof measureZarrCase>> | undefined} */
+/** @type {Record<string, any> | undefined} */
 let zarr;
-if (!quick) {
-  zarr = await measureZarrCase(workDir, { keep });
-  results.push(zarr);
-  console.log(`bench:tiles: ${JSON.stringify(zarr)}`);
+if (!quick && measures("zarr")) {
+  const measured = { date: measuredOn, ...(await measureZarrCase(workDir, { keep })) };
+  results.push(measured);
+  zarr = measured;
+  console.log(`bench:tiles: ${JSON.stringify(measured)}`);
 }
 
 const machine = `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, Node ${process.version}`;
 mkdirSync(path.join(ROOT, "docs/bench"), { recursive: true });
-writeFileSync(
-  path.join(ROOT, "docs/bench/tiles.json"),
-  JSON.stringify({ date: new Date().toISOString(), machine, results }, null, 2) + "\n",
-);
+const jsonPath = path.join(ROOT, "docs/bench/tiles.json");
+if (only !== undefined && existsSync(jsonPath)) {
+  // The rows not measured now, as measured before (each with its date; the file's date for older rows).
+  const before = JSON.parse(readFileSync(jsonPath, "utf8"));
+  const kept = before.results
+    .filter((/** @type {any} */ r) => !measures(caseOf(r)))
+    .map((/** @type {any} */ r) => ({ date: before.date, ...r }));
+  results.unshift(...kept);
+  results.sort((a, b) => CASE_NAMES.indexOf(caseOf(a)) - CASE_NAMES.indexOf(caseOf(b)));
+  zarr ??= results.find((r) => caseOf(r) === "zarr");
+}
+writeFileSync(jsonPath, JSON.stringify({ date: measuredOn, machine, results }, null, 2) + "\n");
 const rows = results.map(
   (r) =>
-    `| ${r.case} | ${r.format} | ${r.inputMB.toFixed(0)} | ${r.seconds.toFixed(1)} | ${r.inputMBps.toFixed(1)} | ${r.peakRssMB.toFixed(0)} |`,
+    `| ${r.case} | ${r.format} | ${r.inputMB.toFixed(0)} | ${r.seconds.toFixed(1)} | ${r.inputMBps.toFixed(1)} | ${r.peakRssMB.toFixed(0)} | ${r.date.slice(0, 16).replace("T", " ")} |`,
 );
-writeFileSync(
-  path.join(ROOT, "docs/bench/tiles.md"),
-  [
-    "# typhoon-tiles build: throughput and memory",
-    "",
-    `Measured by \`npm run bench:tiles\` on ${new Date().toISOString().slice(0, 10)}: ${machine}. One build process per row,`,
-    "16-bit tiles of u, v, w (omega converted) and speed derived from u and v; z is read for the level heights. Input MB/s is the NetCDF",
-    "file size over the build's wall time; peak RSS is the build process's maximum resident set size.",
-    "Goals: peak RSS that does not grow with the file size (under 400 MB for the 2 GB files), at least 30 MB/s of input on one core.",
-    "The regional input is 95–145° E, 0–40° N at 0.25°, 14 levels, 3-hourly for 4.5 days; the global one 180° W–180° E, 80° S–80° N",
-    "at 0.25°, 14 levels, 6-hourly for 2.75 days (one time step of one variable is 52 MB of float32). The legacy input is ERA5 as",
-    "the CDS delivered it until 2024 for a month-long storm: NetCDF3 64-bit offset, z t u v w int16-packed, record dimension time,",
-    "820 hourly steps of 121 × 101 × 27 (105–135° E, 10–35° N); its goal is 30 MB/s on this 2-core machine. The build reads four of",
-    "its five variables (t is not tiled), so of its file rate four fifths are bytes read:",
-    ...results
-      .filter((r) => r.case === "legacy")
-      .map(
-        (r) =>
-          `${((r.inputMBps * 4) / 5).toFixed(1)} MB/s of the variables read (u, v, w, z) against ${r.inputMBps.toFixed(1)} MB/s of file.`,
-      ),
-    "",
-    "| input | format | input MB | build s | input MB/s | peak RSS MB |",
-    "| --- | --- | --- | --- | --- | --- |",
-    ...rows,
-    "",
-    ...(zarr
-      ? [
-          "The Zarr row is a store in ARCO-ERA5's layout (global 0.25°, 37 levels, 48 hourly steps; u, v and omega, each",
-          "hour of each variable one chunk of 1 × 37 × 721 × 1440 float32 compressed with Blosc LZ4 and byte shuffle;",
-          `${zarr.storeMB.toFixed(0)} MB of chunks), written by test/bench/tiles/arco-store.js and served over HTTP from the bench`,
-          "process. The build is Hato's crop (105–135° E, 10–35° N) of the second day, from the store's URL; input MB is",
-          "the bytes the server sent. Goals: at least 30 MB/s of chunk bytes, peak RSS under 400 MB, no chunk outside the",
-          `selection. Chunks read: ${zarr.chunksRead} (${zarr.chunksDistinct} distinct) of the store's ${zarr.chunksInStore}, ${zarr.chunksOutsideSelection} outside the 24 hours asked for;`,
-          `${zarr.requests} HTTP requests in all.`,
-          "",
-        ]
-      : []),
-  ].join("\n"),
-);
+await writeMarkdown(path.join(ROOT, "docs/bench/tiles.md"), [
+  "# typhoon-tiles build: throughput and memory",
+  "",
+  `Measured by \`npm run bench:tiles\` (the date of each row below): ${machine}. One build process per row,`,
+  "16-bit tiles of u, v, w (omega converted) and speed derived from u and v; z is read for the level heights. Input MB/s is the NetCDF",
+  "file size over the build's wall time; peak RSS is the build process's maximum resident set size.",
+  "Goals: peak RSS that does not grow with the file size (under 400 MB for the 2 GB files), at least 30 MB/s of input on one core.",
+  "The regional input is 95–145° E, 0–40° N at 0.25°, 14 levels, 3-hourly for 4.5 days; the global one 180° W–180° E, 80° S–80° N",
+  "at 0.25°, 14 levels, 6-hourly for 2.75 days (one time step of one variable is 52 MB of float32). The legacy input is ERA5 as",
+  "the CDS delivered it until 2024 for a month-long storm: NetCDF3 64-bit offset, z t u v w int16-packed, record dimension time,",
+  "820 hourly steps of 121 × 101 × 27 (105–135° E, 10–35° N); its goal is 30 MB/s on this 2-core machine. The build reads four of",
+  "its five variables (t is not tiled), so of its file rate four fifths are bytes read:",
+  ...results
+    .filter((r) => r.case === "legacy")
+    .map(
+      (r) =>
+        `${((r.inputMBps * 4) / 5).toFixed(1)} MB/s of the variables read (u, v, w, z) against ${r.inputMBps.toFixed(1)} MB/s of file.`,
+    ),
+  "",
+  "| input | format | input MB | build s | input MB/s | peak RSS MB | measured (UTC) |",
+  "| --- | --- | --- | --- | --- | --- | --- |",
+  ...rows,
+  "",
+  ...(zarr
+    ? [
+        "The Zarr row is a store in ARCO-ERA5's layout (global 0.25°, 37 levels, 48 hourly steps; u, v and omega, each",
+        "hour of each variable one chunk of 1 × 37 × 721 × 1440 float32 compressed with Blosc LZ4 and byte shuffle;",
+        `${zarr.storeMB.toFixed(0)} MB of chunks), written by test/bench/tiles/arco-store.js and served over HTTP from the bench`,
+        "process. The build is Hato's crop (105–135° E, 10–35° N) of the second day, from the store's URL; input MB is",
+        "the bytes the server sent. Goals: at least 30 MB/s of chunk bytes, peak RSS under 400 MB, no chunk outside the",
+        `selection. Chunks read: ${zarr.chunksRead} (${zarr.chunksDistinct} distinct) of the store's ${zarr.chunksInStore}, ${zarr.chunksOutsideSelection} outside the 24 hours asked for;`,
+        `${zarr.requests} HTTP requests in all.`,
+        "",
+      ]
+    : []),
+]);
 console.log("bench:tiles: wrote docs/bench/tiles.json and docs/bench/tiles.md");

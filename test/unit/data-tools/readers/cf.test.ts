@@ -49,4 +49,30 @@ describe("decodeToFloat32", () => {
     expect(Array.from(decodeToFloat64(seconds, decodingOf({})))).toEqual([1503360000, 4102444800]);
     expect(Array.from(decodeToFloat32(new BigInt64Array([-5n]), decodingOf({ missing_value: -5 })))).toEqual([NaN]);
   });
+
+  it("decodes every stored value of 8- and 16-bit integers as the formula does, to the float32 bit", () => {
+    const attributes = {
+      _FillValue: -32767,
+      missing_value: 200,
+      valid_range: [-32000, 32000],
+      scale_factor: 0.0017,
+      add_offset: 3.25,
+    };
+    const decoding = decodingOf(attributes);
+    const formula = (value: number) =>
+      value === -32767 || value === 200 || value < -32000 || value > 32000 ? NaN : Math.fround(value * 0.0017 + 3.25);
+    const arrays = [
+      Int16Array.from({ length: 65536 }, (_, i) => i - 32768),
+      Uint16Array.from({ length: 65536 }, (_, i) => i),
+      Int8Array.from({ length: 256 }, (_, i) => i - 128),
+      Uint8Array.from({ length: 256 }, (_, i) => i),
+    ];
+    // Twice each: the second decoding reuses the first one's table, which must be the table of its own type.
+    for (const raw of [...arrays, ...arrays]) {
+      const decoded = decodeToFloat32(raw, decoding);
+      expect(decoded).toBeInstanceOf(Float32Array);
+      const wrong = Array.from(raw).findIndex((value, i) => !Object.is(decoded[i], formula(value)));
+      expect(wrong).toBe(-1);
+    }
+  });
 });
