@@ -59,6 +59,13 @@ const FLAGS = {
     valueName: "PACKING",
     default: "float",
   },
+  deflate: {
+    type: "number",
+    description:
+      "netcdf4 only: zlib level 1–9 of each field's chunk (one per field and time, as the CDS writes), 0 none",
+    valueName: "LEVEL",
+    default: 0,
+  },
   force: SHARED_FLAGS.force,
 };
 
@@ -135,6 +142,10 @@ function sampleOptions(values) {
     throw usageError(`--format must be one of ${FORMATS.join(", ")}, got "${values.format}"`);
   if (values.packing !== "float" && values.packing !== "int16")
     throw usageError(`--packing must be float or int16, got "${values.packing}"`);
+  if (!(Number.isInteger(values.deflate) && values.deflate >= 0 && values.deflate <= 9))
+    throw usageError(`--deflate must be a whole number from 0 to 9, got ${values.deflate}`);
+  if (values.deflate > 0 && values.format !== "netcdf4")
+    throw usageError(`--deflate needs --format netcdf4 (NetCDF3 has no compression), got --format ${values.format}`);
   const bbox = parseBbox(values.bbox);
   checkResolution(values.resolution, bbox);
   const startMs = parseTime(values.start, "start");
@@ -160,6 +171,7 @@ function sampleOptions(values) {
     stepHours,
     format: /** @type {import("../synth/sample.js").SampleFormat} */ (values.format),
     packing: /** @type {"float" | "int16"} */ (values.packing),
+    deflateLevel: values.deflate,
   };
 }
 

@@ -53,8 +53,9 @@ function writeAttribute(owner, attribute) {
  * @param {NcSchema} schema
  * @param {NcVariable} variable
  * @param {NcData | undefined} data
+ * @param {number} deflateLevel zlib level of the record variables' chunks, 0 for none
  */
-function createDataset(file, schema, variable, data) {
+function createDataset(file, schema, variable, data, deflateLevel) {
   if (variable.type === "char")
     throw new Error(`${variable.name}: char variables are not supported in netCDF-4 output`);
   const type = variable.type;
@@ -78,6 +79,7 @@ function createDataset(file, schema, variable, data) {
     chunks: [recordsPerChunk, ...shape.slice(1)],
     dtype: DTYPES[type],
     track_order: true,
+    ...(deflateLevel > 0 ? { compression: deflateLevel } : {}),
   });
 }
 
@@ -143,9 +145,12 @@ function appendRecord(schema, datasets, record, recordIndex) {
  * @param {string} path
  * @param {NcSchema} schema
  * @param {NcContent} content
+ * @param {{ deflateLevel?: number }} [options] deflateLevel: zlib level (1–9) of the record variables' chunks, as
+ *   netCDF-C's `deflate_level`; 0 or absent, uncompressed. A record whose slab is over 64 KiB is a chunk of its own,
+ *   so a global field at one time is one chunk, as ARCO-ERA5 and the CDS chunk theirs.
  * @returns {Promise<{ recordCount: number }>}
  */
-export async function writeNetcdf4(path, schema, content) {
+export async function writeNetcdf4(path, schema, content, options = {}) {
   checkSchema(schema);
   await h5wasm.ready;
   const temporaryPath = resolve(temporaryPathFor(path));
@@ -156,7 +161,7 @@ export async function writeNetcdf4(path, schema, content) {
     /** @type {Map<string, Dataset>} */
     const datasets = new Map();
     for (const variable of schema.variables) {
-      const dataset = createDataset(file, schema, variable, content.fixed[variable.name]);
+      const dataset = createDataset(file, schema, variable, content.fixed[variable.name], options.deflateLevel ?? 0);
       for (const attribute of variable.attributes ?? []) writeAttribute(dataset, attribute);
       datasets.set(variable.name, dataset);
     }

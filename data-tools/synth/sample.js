@@ -25,6 +25,7 @@ import { writeNetcdf4 } from "./netcdf4-writer.js";
  * @property {SampleFormat} format
  * @property {"float" | "int16"} [packing] how the fields are stored: float32 (default), or int16 with
  *   `scale_factor`/`add_offset` as the CDS delivered ERA5 until 2024
+ * @property {number} [deflateLevel] NetCDF4 only: zlib level of the fields' chunks (one per field and time), 0 none
  * @property {string} [history] the file's `history` attribute (the command that made it)
  */
 
@@ -245,7 +246,7 @@ export async function writeSample(path, options) {
     },
     records: sampleRecords(grid, options.packing),
   };
-  if (options.format === "netcdf4") await writeNetcdf4(path, schema, content);
+  if (options.format === "netcdf4") await writeNetcdf4(path, schema, content, { deflateLevel: options.deflateLevel });
   else
     await writeNetcdf3(path, schema, content, {
       format: options.format === "netcdf3-64bit" ? "64bit-offset" : "classic",

@@ -31,13 +31,17 @@ const workDir = process.env.TYPHOON_BENCH_DIR ?? path.join(os.tmpdir(), "cesium-
 mkdirSync(workDir, { recursive: true });
 
 const LEVELS = "1000,975,950,925,900,850,800,700,600,500,400,300,250,200";
+/** ARCO-ERA5's 37 pressure levels, hPa. */
+const ARCO_LEVELS =
+  "1000,975,950,925,900,875,850,825,800,775,750,700,650,600,550,500,450,400,350,300,250,225,200,175,150,125,100,70,50,30,20,10,7,5,3,2,1";
 const LEGACY_LEVELS =
   "1000,975,950,925,900,875,850,825,800,775,750,700,650,600,550,500,450,400,350,300,250,225,200,175,150,125,100";
 /**
  * Synthetic inputs. The 2 GB case is a near-global domain at 0.25° so one time
  * step is large (about 180 MB of float32 for u, v, w, z), as a user's global
  * ERA5 download would be; the 100 MB case is the Hato region over many hours.
- * @type {{ name: string, args: string[], formats?: { name: string, synth: string, packing?: string }[] }[]}
+ * @type {{ name: string, args: string[], buildArgs?: string[],
+ *   formats?: { name: string, synth: string, packing?: string, deflate?: number }[] }[]}
  */
 const CASES = [
   {
@@ -80,6 +84,27 @@ const CASES = [
           ],
         },
         {
+          // ERA5 chunked as ARCO-ERA5 and the CDS chunk it: one deflated chunk per variable and hour, a whole global
+          // 37-level field (154 MB of float32); two hours, built for Hato's crop.
+          name: "chunked",
+          formats: [{ name: "netcdf4-deflate", synth: "netcdf4", deflate: 1 }],
+          args: [
+            "--bbox",
+            "-180,-90,179.75,90",
+            "--resolution",
+            "0.25",
+            "--levels",
+            ARCO_LEVELS,
+            "--start",
+            "2017-08-22T00:00:00Z",
+            "--end",
+            "2017-08-22T01:00:00Z",
+            "--step",
+            "1",
+          ],
+          buildArgs: ["--bbox", "105,10,135,35"],
+        },
+        {
           name: "global",
           args: [
             "--bbox",
@@ -98,7 +123,7 @@ const CASES = [
         },
       ]),
 ];
-/** @type {{ name: string, synth: string, packing?: string }[]} */
+/** @type {{ name: string, synth: string, packing?: string, deflate?: number }[]} */
 const FORMATS = [
   { name: "netcdf3", synth: "netcdf3-64bit" },
   { name: "netcdf4", synth: "netcdf4" },
@@ -131,11 +156,22 @@ for (const benchCase of CASES.filter((c) => measures(c.name))) {
     rmSync(out, { recursive: true, force: true });
     console.log(`bench:tiles: writing ${path.basename(input)}`);
     const packing = format.packing ? ["--packing", format.packing] : [];
-    run([BIN, "synth", "--out", input, "--format", format.synth, ...packing, "--force", ...benchCase.args], "synth");
+    const deflate = format.deflate ? ["--deflate", String(format.deflate)] : [];
+    run(
+      [BIN, "synth", "--out", input, "--format", format.synth, ...packing, ...deflate, "--force", ...benchCase.args],
+      "synth",
+    );
     const inputBytes = statSync(input).size;
     console.log(`bench:tiles: building tiles from ${(inputBytes / 1e6).toFixed(0)} MB`);
     const measured = run(
-      [path.join(ROOT, "test/bench/tiles/measure-build.js"), input, "--out", out, "--force"],
+      [
+        path.join(ROOT, "test/bench/tiles/measure-build.js"),
+        input,
+        "--out",
+        out,
+        "--force",
+        ...(benchCase.buildArgs ?? []),
+      ],
       "build",
     );
     const { maxRssBytes, seconds } = JSON.parse(measured.stdout.trim().split("\n").pop() ?? "{}");
@@ -201,6 +237,9 @@ await writeMarkdown(path.join(ROOT, "docs/bench/tiles.md"), [
       (r) =>
         `${((r.inputMBps * 4) / 5).toFixed(1)} MB/s of the variables read (u, v, w, z) against ${r.inputMBps.toFixed(1)} MB/s of file.`,
     ),
+  "The chunked input is NetCDF4 chunked as ARCO-ERA5 and the CDS chunk it: global 0.25°, ARCO-ERA5's 37 levels, two hourly",
+  "steps, each variable's field at one hour one deflated chunk of 1 × 37 × 721 × 1440 float32 (154 MB); built for Hato's",
+  "crop (105–135° E, 10–35° N). Its goal is a peak RSS under 400 MB.",
   "",
   "| input | format | input MB | build s | input MB/s | peak RSS MB | measured (UTC) |",
   "| --- | --- | --- | --- | --- | --- | --- |",

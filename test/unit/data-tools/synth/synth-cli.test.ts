@@ -113,6 +113,37 @@ describe("typhoon-tiles synth", () => {
     expect(errors.at(-1)).toMatch(/--packing must be float or int16, got "int8"/);
   });
 
+  test("--deflate compresses each field's chunk (one per field and time) and keeps every value", async () => {
+    const plain = join(folder, "plain.nc");
+    const deflated = join(folder, "deflated.nc");
+    const netcdf4 = ["--format", "netcdf4", ...SMALL, ...SMALL_TIMES];
+    expect(await main(["synth", "--out", plain, ...netcdf4])).toBe(0);
+    expect(await main(["synth", "--out", deflated, "--deflate", "1", ...netcdf4])).toBe(0);
+    const h5wasm = (await import("h5wasm/node")).default;
+    await h5wasm.ready;
+    const file = new h5wasm.File(deflated, "r");
+    try {
+      const u = file.get("u") as InstanceType<typeof h5wasm.Dataset>;
+      expect(u.filters).toEqual([{ id: 1, name: "deflate", cd_values: [1] }]);
+      // Whole fields: a chunk spans every level, latitude and longitude (and here, a small field, many times).
+      expect(u.metadata.chunks?.slice(1)).toEqual((u.shape as number[]).slice(1));
+    } finally {
+      file.close();
+    }
+    const { openNetCDF } = await import("../../../../data-tools/readers/open.js");
+    const [a, b] = [await openNetCDF(plain), await openNetCDF(deflated)];
+    try {
+      for (const name of ["u", "v", "w", "z", "t"]) expect(await b.read(name)).toEqual(await a.read(name));
+    } finally {
+      await a.close();
+      await b.close();
+    }
+    expect(await main(["synth", "--out", plain, "--deflate", "1", "--force", ...SMALL])).toBe(2);
+    expect(errors.at(-1)).toMatch(/--deflate needs --format netcdf4/);
+    expect(await main(["synth", "--out", plain, "--deflate", "12", "--force", ...netcdf4])).toBe(2);
+    expect(errors.at(-1)).toMatch(/--deflate must be a whole number from 0 to 9, got 12/);
+  });
+
   test("netCDF-4 output holds the same values, with dimension scales attached", async () => {
     const classic = join(folder, "a.nc");
     const hdf5 = join(folder, "b.nc");
