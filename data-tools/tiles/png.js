@@ -122,7 +122,10 @@ export async function encodeTilePngAsync(image) {
 /** zlib's own minimum output buffer. */
 const MINIMUM_CHUNK_BYTES = 64;
 
-/** An upper bound of deflate's output for `bytes` of input (zlib's deflateBound for the default window and memory). @param {number} bytes */
+/**
+ * An upper bound of deflate's output for `bytes` of input (zlib's deflateBound for the default window and memory).
+ * @param {number} bytes
+ */
 function zlibBound(bytes) {
   return bytes + (bytes >>> 12) + (bytes >>> 14) + (bytes >>> 25) + 13 + 6;
 }

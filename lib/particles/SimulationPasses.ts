@@ -140,8 +140,6 @@ export class SimulationPasses {
   private readonly builtSize = { width: 0, height: 0, trailLength: 0 };
   /** The set the queued update pass reads, fixed when it is queued (the pair is swapped before it runs). */
   private stateRead: StateSet | undefined;
-  /** The set the queued update pass writes. */
-  private stateWrite: StateSet | undefined;
   /** The set the queued trail pass copies: the state before the step queued after it. */
   private trailSource: StateSet | undefined;
   private trailSlotOffset = 0;
@@ -233,8 +231,7 @@ export class SimulationPasses {
    */
   queueStep(textures: ParticleTextures): DrawCommandType {
     this.stateRead = textures.stateRead;
-    this.stateWrite = textures.stateWrite;
-    this.updateCommand.framebuffer = this.stateWrite.framebuffer;
+    this.updateCommand.framebuffer = textures.stateWrite.framebuffer;
     textures.swap();
     return this.updateCommand;
   }
@@ -254,7 +251,6 @@ export class SimulationPasses {
   /** Drops references to textures that are about to be destroyed (a count or trail change). */
   forgetTextures(): void {
     this.stateRead = undefined;
-    this.stateWrite = undefined;
     this.trailSource = undefined;
     this.updateCommand.framebuffer = undefined;
     this.trailCommand.framebuffer = undefined;

@@ -4,7 +4,7 @@
 // and on a Zarr store in ARCO-ERA5's layout read over HTTP (test/bench/tiles/zarr-case.js).
 // Writes docs/bench/tiles.json and docs/bench/tiles.md.
 //
-// `-- --only legacy,zarr` measures just the named cases (regional, legacy, global, zarr) and replaces their rows in
+// `-- --only legacy,zarr` measures just the named cases (CASE_NAMES) and replaces their rows in
 // docs/bench/tiles.json, keeping the others with the date each was measured.
 //
 // Each build runs in its own process (test/bench/tiles/measure-build.js) so its peak
@@ -16,6 +16,7 @@ import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { writeMarkdown } from "../shared/markdown.js";
+import { ARCO_LEVELS_HPA } from "./arco-store.js";
 import { measureZarrCase } from "./zarr-case.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
@@ -31,11 +32,11 @@ const workDir = process.env.TYPHOON_BENCH_DIR ?? path.join(os.tmpdir(), "cesium-
 mkdirSync(workDir, { recursive: true });
 
 const LEVELS = "1000,975,950,925,900,850,800,700,600,500,400,300,250,200";
-/** ARCO-ERA5's 37 pressure levels, hPa. */
-const ARCO_LEVELS =
-  "1000,975,950,925,900,875,850,825,800,775,750,700,650,600,550,500,450,400,350,300,250,225,200,175,150,125,100,70,50,30,20,10,7,5,3,2,1";
-const LEGACY_LEVELS =
-  "1000,975,950,925,900,875,850,825,800,775,750,700,650,600,550,500,450,400,350,300,250,225,200,175,150,125,100";
+/** ARCO-ERA5's 37 pressure levels, hPa, from the ground up. */
+const ARCO_DOWNWARD_HPA = [...ARCO_LEVELS_HPA].sort((a, b) => b - a);
+const ARCO_LEVELS = ARCO_DOWNWARD_HPA.join(",");
+/** The 27 of them from 1000 to 100 hPa, a legacy CDS request's. */
+const LEGACY_LEVELS = ARCO_DOWNWARD_HPA.filter((hPa) => hPa >= 100).join(",");
 /**
  * Synthetic inputs. The 2 GB case is a near-global domain at 0.25° so one time
  * step is large (about 180 MB of float32 for u, v, w, z), as a user's global

@@ -25,8 +25,7 @@ export async function measureZarrCase(workDir, { keep }) {
   const store = path.join(folder, "arco-era5.zarr");
   console.log("bench:tiles: writing an ARCO-layout Zarr store (global 0.25°, 37 levels, 48 hours)");
   // Written by a child process, so that the process serving it stays as small as a real server's share of this
-  // machine would be (the writer holds numcodecs' WebAssembly heap, 600 MB; serving from it measured the build
-  // at 545 MB instead of 310 MB, for a reason not found).
+  // machine would be (the writer holds numcodecs' WebAssembly heap, 600 MB).
   const written = await runNode([
     path.join(HERE, "arco-store.js"),
     store,
