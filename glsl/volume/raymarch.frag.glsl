@@ -4,8 +4,9 @@
 // alpha'_{i+1} = alpha'_i + (1 - alpha'_i) alpha_i). Stops at the globe (its depth
 // texture, else the ellipsoid). In 2D and Columbus view the same march runs through the box of map coordinates
 // (docs/scene-modes.md): only where a ray enters and leaves, and how a point becomes longitude, latitude and height,
-// change; opacity is per voxel, so the projection's stretch changes nothing of the opacity model. Writes premultiplied RGBA at every pixel (zero off the volume, so the offscreen
-// target of the edge pass needs no clear).
+// change; opacity is per metre, each step's map length taken back to metres on the ground (the projection's local
+// scale), so the map shows the opacity the globe does. Writes premultiplied RGBA at every pixel (zero off the volume,
+// so the offscreen target of the edge pass needs no clear).
 // Fused (FUSION), each ray also stops at the scene's depth (opaque primitives), covers only this frustum's slab,
 // and composites the nearest particle in where it reaches it (Eq. 12), at every pixel, since this pass is then
 // what puts the particles on screen. With FUSION_EDGES it also writes the volume's own opacity to attachment 1,
@@ -31,6 +32,8 @@ uniform vec4 u_heightMap;
 uniform vec4 u_heightTable[HEIGHT_TABLE_SIZE / 4];
 // (step voxels, early termination alpha, hybrid spacing, jitter 0/1).
 uniform vec4 u_march;
+// 1 / the opacity length (metres): the table's opacity is that of one opacity length of path.
+uniform float u_inverseOpacityLength;
 uniform float u_maximumSamples;
 // (strength, exponent).
 uniform vec2 u_silhouette;
@@ -160,12 +163,22 @@ float globeDistance(vec3 originWC, vec3 directionWC, vec3 originEC, vec3 directi
     return t;
 }
 
-vec4 classify(float value, float stepVoxels) {
+// Metres on the ground per unit of map coordinates along the ray at positionWC (on the globe it is 1: world units
+// are metres). A map metre east is cos(latitude) metres on the ground in both projections, a metre north cos(latitude)
+// on Web Mercator and 1 on the geographic projection, a metre up a drawn metre.
+float mapMetresPerUnit(vec3 positionWC, vec3 directionWC) {
+    float cosLatitude = cos(mapGeodetic(positionWC).y);
+    float north = u_mapProjection.x > 0.5 ? cosLatitude : 1.0;
+    return length(vec3(directionWC.x, directionWC.y * cosLatitude, directionWC.z * north));
+}
+
+// A sample's colour and opacity for a step of `lengths` opacity lengths.
+vec4 classify(float value, float lengths) {
     float x = clamp((value - u_valueRange.x) * u_valueRange.y, 0.0, 1.0);
     float size = float(TRANSFER_FUNCTION_SIZE);
     vec4 tf = texture(u_table, vec2((x * (size - 1.0) + 0.5) / size, 0.5));
-    // Table opacity is per voxel; a step of stepVoxels voxels lets through (1 - a)^stepVoxels.
-    float alpha = 1.0 - pow(max(1.0 - tf.a, 0.0), stepVoxels);
+    // The table's opacity is for one opacity length; a step of `lengths` of them lets through (1 - a)^lengths.
+    float alpha = 1.0 - pow(max(1.0 - tf.a, 0.0), lengths);
     return vec4(tf.rgb, alpha);
 }
 
@@ -188,14 +201,15 @@ vec4 gathered = vec4(0.0);
 float volumeOpacity = 0.0;
 
 // Composites the volume over [tEnter, tExit] of the ray behind what is gathered. Samples follow the segment's
-// length in voxels of the level shown.
+// length in voxels of the level shown; each sample's opacity, its step's length in metres.
 void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
     vec3 a = volumeCoordinates(originWC + tEnter * directionWC) * u_volumeSize;
     vec3 b = volumeCoordinates(originWC + tExit * directionWC) * u_volumeSize;
     float voxels = length(b - a);
     int count = int(clamp(ceil(voxels / u_march.x), 1.0, u_maximumSamples));
     float dt = (tExit - tEnter) / float(count);
-    float stepVoxels = voxels / float(count);
+    float stepUnits = dt * u_inverseOpacityLength;
+    bool map = onMap();
     // Interleaved gradient noise: a per-pixel offset in [0, 1) of a step.
     float offset = u_march.w > 0.5 ? fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715)))) : 0.5;
 
@@ -224,7 +238,7 @@ void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
         float value = volumeValue(positionWC, false);
 #endif
         if (isMissing(value)) continue;
-        vec4 sampleColor = classify(value, stepVoxels);
+        vec4 sampleColor = classify(value, map ? stepUnits * mapMetresPerUnit(positionWC, directionWC) : stepUnits);
 #ifdef SILHOUETTE
         sampleColor = silhouette(sampleColor, positionWC, directionWC, dt);
 #endif

@@ -1,6 +1,7 @@
 import {
   BoundingSphere,
   DeveloperError,
+  Ellipsoid,
   Intersect,
   JulianDate,
   SceneMode,
@@ -69,8 +70,12 @@ export class TyphoonVolumePrimitive {
   private readonly optionContext: VolumeOptionContext;
   private readonly explicitFusion: ParticleVolumeFusion | undefined;
   private fusionGroup: ParticleVolumeFusion | undefined;
-  private readonly table = new Uint8Array(TRANSFER_FUNCTION_SIZE * 4);
+  private readonly table = new Uint16Array(TRANSFER_FUNCTION_SIZE * 4);
   private tableDirty = true;
+  /** False while the table texture holds an older table than `table` (uploaded on the next drawn frame). */
+  private tableUploaded = false;
+  /** The opacity length when none is given: one latitude cell of the finest level, metres. */
+  private readonly defaultOpacityLengthM: number;
   private readonly layout = createLayout();
   private readonly uniforms = new VolumeUniforms();
   private readonly boundingSphere = new BoundingSphere();
@@ -109,7 +114,12 @@ export class TyphoonVolumePrimitive {
     const given = { ...options, variable };
     const resolved = resolveIn(VOLUME_OPTIONS, VOLUME_WHO, d, given, this.optionContext, ["field", "fusionGroup"]);
     const meta = this.field.variables[resolved.variable];
-    this.opts = { ...resolved, valueRange: resolved.valueRange ?? [meta.min, meta.max] };
+    this.defaultOpacityLengthM = (this.field.grid.latitude.step * Math.PI * Ellipsoid.WGS84.maximumRadius) / 180;
+    this.opts = {
+      ...resolved,
+      valueRange: resolved.valueRange ?? [meta.min, meta.max],
+      opacityLengthM: resolved.opacityLengthM ?? this.defaultOpacityLengthM,
+    };
     if (options.fusionGroup !== undefined && !(options.fusionGroup instanceof ParticleVolumeFusion)) {
       throw new DeveloperError("TyphoonVolumePrimitive: options.fusionGroup must be a ParticleVolumeFusion.");
     }
@@ -208,19 +218,32 @@ export class TyphoonVolumePrimitive {
   set heightExaggeration(value: number) {
     this.setOption("heightExaggeration", value);
   }
-  /** Colour ramp stops (positions in [0, 1] of valueRange). Setting one re-uploads the 1 KiB table. */
+  /** Colour ramp stops (positions in [0, 1] of valueRange). Setting one re-uploads the 2 KiB table. */
   get colorStops(): readonly ColorStop[] {
     return this.opts.colorStops;
   }
   set colorStops(value: readonly ColorStop[]) {
     this.setOption("colorStops", value);
   }
-  /** Opacity stops (per voxel of path). Setting one re-uploads the 1 KiB table. */
+  /** Opacity stops (the opacity of `opacityLengthM` of path). Setting one re-uploads the 2 KiB table. */
   get opacityStops(): readonly OpacityStop[] {
     return this.opts.opacityStops;
   }
   set opacityStops(value: readonly OpacityStop[]) {
     this.setOption("opacityStops", value);
+  }
+  /**
+   * The path length, metres of the drawn scene, that the opacity stops' opacity is for; undefined sets the default
+   * back (one latitude cell of the field's finest level).
+   */
+  get opacityLengthM(): number {
+    return this.opts.opacityLengthM;
+  }
+  set opacityLengthM(value: number | undefined) {
+    if (value === undefined) {
+      this.checkNotDestroyed("opacityLengthM");
+      this.opts.opacityLengthM = this.defaultOpacityLengthM;
+    } else this.setOption("opacityLengthM", value);
   }
   /** [min, max] mapped onto the transfer function, the variable's units. */
   get valueRange(): readonly [number, number] {
@@ -258,8 +281,11 @@ export class TyphoonVolumePrimitive {
     this.setOption("pickOpacity", value);
   }
 
-  /** The transfer function as the GPU sees it: 256 RGBA8 texels over valueRange (alpha per voxel). */
-  get transferFunctionTable(): Uint8Array {
+  /**
+   * The transfer function as the GPU sees it: 256 RGBA texels of half floats (IEEE binary16 bits) over valueRange,
+   * alpha the opacity of `opacityLengthM` of path.
+   */
+  get transferFunctionTable(): Uint16Array {
     if (this.tableDirty) this.rebuildTable();
     return this.table;
   }
@@ -363,7 +389,10 @@ export class TyphoonVolumePrimitive {
     }
     if (frameState.cullingVolume.computeVisibility(bounds) === Intersect.OUTSIDE) return;
     if (this.tableDirty) this.rebuildTable();
-    this.renderer.setTable(frameState.context, this.table);
+    if (!this.tableUploaded) {
+      this.renderer.setTable(frameState.context, this.table);
+      this.tableUploaded = true;
+    }
     const u = this.uniforms;
     u.volume0 = textures.texture0;
     u.volume1 = textures.texture1;
@@ -414,5 +443,6 @@ export class TyphoonVolumePrimitive {
   private rebuildTable(): void {
     buildTransferFunction(this.opts.colorStops, this.opts.opacityStops, this.table);
     this.tableDirty = false;
+    this.tableUploaded = false;
   }
 }

@@ -75,8 +75,8 @@ export class VolumeRenderer {
     uniforms.fused = this.fused;
   }
 
-  /** Uploads a new transfer-function table (RGBA8). Creates the texture on first use. */
-  setTable(context: Context, bytes: Uint8Array): void {
+  /** Uploads a new transfer-function table (RGBA half floats). Creates the texture on first use. */
+  setTable(context: Context, bytes: Uint16Array): void {
     if (this.table === undefined) this.table = createTableTexture(context, bytes);
     else this.table.copyFrom({ source: { width: TRANSFER_FUNCTION_SIZE, height: 1, arrayBufferView: bytes } });
     this.uniforms.table = this.table;
@@ -200,13 +200,14 @@ function createCommand(owner: unknown, uniformMap: Record<string, () => unknown>
   });
 }
 
-function createTableTexture(context: Context, bytes: Uint8Array) {
+// RGBA16F: filterable in every WebGL2 context (no extension), and it holds opacities far below 1/255.
+function createTableTexture(context: Context, bytes: Uint16Array) {
   return new Texture({
     context,
     width: TRANSFER_FUNCTION_SIZE,
     height: 1,
     pixelFormat: PixelFormat.RGBA,
-    pixelDatatype: PixelDatatype.UNSIGNED_BYTE,
+    pixelDatatype: PixelDatatype.HALF_FLOAT,
     flipY: false,
     sampler: clampedSampler(true),
     source: { width: TRANSFER_FUNCTION_SIZE, height: 1, arrayBufferView: bytes },

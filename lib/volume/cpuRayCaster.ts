@@ -25,8 +25,10 @@ export interface MarchSettings {
   earlyTerminationAlpha: number;
   /** [min, max] in the variable's units, mapped onto the table. */
   valueRange: readonly [number, number];
-  /** RGBA8 lookup table (transferFunction.ts). */
-  table: Uint8Array;
+  /** RGBA half-float lookup table (transferFunction.ts). */
+  table: Uint16Array;
+  /** The path length, drawn metres, whose opacity the table's alpha is. */
+  opacityLengthM: number;
   /** Offset of the first sample in steps, [0, 1); 0.5 samples segment midpoints (no jitter). */
   sampleOffset: number;
 }
@@ -43,6 +45,11 @@ export interface RayGeometry {
   geodetic(x: number, y: number, z: number, out: Geodetic): Geodetic;
   /** The distance along the ray to the ground, where the globe's depth stops it (Infinity for none). */
   groundDistance(ray: Ray): number;
+  /**
+   * Metres of the drawn scene per unit of t at the ray's point t: 1 where world units are metres (the globe), the
+   * projection's local scale on the map.
+   */
+  metresPerUnit(ray: Ray, t: number): number;
 }
 
 /** Called at each composited sample: t along the ray, the value, the accumulated opacity after it. False stops. */
@@ -69,6 +76,7 @@ export const GLOBE_GEOMETRY: RayGeometry = {
   interval: shellInterval,
   geodetic: geodeticFromCartesian,
   groundDistance: globeDistance,
+  metresPerUnit: () => 1,
 };
 
 function uvwAt(geometry: RayGeometry, layout: VolumeLayout, ray: Ray, t: number, result: Float64Array): Float64Array {
@@ -135,7 +143,7 @@ export function marchRay(
   const voxels = Math.hypot(b[0] * layout.size[0] - ax, b[1] * layout.size[1] - ay, b[2] * layout.size[2] - az);
   const count = Math.max(1, Math.min(settings.maximumSamples, Math.ceil(voxels / settings.stepVoxels)));
   const dt = (tExit - tEnter) / count;
-  const stepVoxels = voxels / count;
+  const lengthsPerUnit = 1 / settings.opacityLengthM;
   const [vMin, vMax] = settings.valueRange;
   const s = settings.hybridSpacing;
   const nearest = settings.interpolation === "nearest";
@@ -163,8 +171,8 @@ export function marchRay(
     taken++;
     if (Number.isNaN(value)) continue;
     lookupTransferFunction(settings.table, (value - vMin) / (vMax - vMin), scratchRgba);
-    // Opacity in the table is per voxel; a step of stepVoxels voxels lets through (1 − α)^stepVoxels.
-    const alpha = 1 - Math.pow(1 - scratchRgba[3], stepVoxels);
+    // The table's opacity is for one opacity length of path; a step of its own length ℓ lets through (1 − α)^ℓ.
+    const alpha = 1 - Math.pow(1 - scratchRgba[3], dt * geometry.metresPerUnit(ray, t) * lengthsPerUnit);
     const weight = (1 - result[3]) * alpha;
     result[0] += weight * scratchRgba[0];
     result[1] += weight * scratchRgba[1];

@@ -3,14 +3,15 @@
  * range, the opacity curve over it, and labelled ticks with the units.
  */
 import { DeveloperError } from "cesium";
+import { fromHalfBits } from "../data/halfFloat";
 import { formatUnits } from "../legend/formatUnits";
 import { drawTickLabels } from "../legend/tickLabels";
 import { TRANSFER_FUNCTION_SIZE } from "./volumeTypes";
 
 /** Options of {@link drawVolumeLegend}. */
 export interface VolumeLegendOptions {
-  /** The lookup table (RGBA8) from `TyphoonVolumePrimitive.transferFunctionTable`. */
-  readonly table: Uint8Array;
+  /** The lookup table (RGBA half-float bits) from `TyphoonVolumePrimitive.transferFunctionTable`. */
+  readonly table: Uint16Array;
   /** [min, max] in `units`. */
   readonly valueRange: readonly [number, number];
   /** Shown after the last number, formatted by {@link formatUnits} ("m s-1" reads "m s⁻¹"). */
@@ -46,17 +47,18 @@ export function drawVolumeLegend(canvas: HTMLCanvasElement, options: VolumeLegen
   const barWidth = Math.max(1, width - 2 * margin);
   for (let x = 0; x < barWidth; x++) {
     const i = Math.round((x / Math.max(1, barWidth - 1)) * (TRANSFER_FUNCTION_SIZE - 1));
-    ctx.fillStyle = `rgb(${table[4 * i]},${table[4 * i + 1]},${table[4 * i + 2]})`;
+    const [r, g, b] = [0, 1, 2].map((c) => Math.round(255 * fromHalfBits(table[4 * i + c])));
+    ctx.fillStyle = `rgb(${r},${g},${b})`;
     ctx.fillRect(margin + x, 0, 1, barHeight);
   }
   // The opacity curve, scaled to the largest opacity so a faint curve still reads.
-  let maxAlpha = 1;
-  for (let i = 0; i < TRANSFER_FUNCTION_SIZE; i++) maxAlpha = Math.max(maxAlpha, table[4 * i + 3]);
+  let maxAlpha = 1 / 255;
+  for (let i = 0; i < TRANSFER_FUNCTION_SIZE; i++) maxAlpha = Math.max(maxAlpha, fromHalfBits(table[4 * i + 3]));
   ctx.strokeStyle = "#fff";
   ctx.beginPath();
   for (let x = 0; x < barWidth; x++) {
     const i = Math.round((x / Math.max(1, barWidth - 1)) * (TRANSFER_FUNCTION_SIZE - 1));
-    const y = barHeight - 1 - (table[4 * i + 3] / maxAlpha) * (barHeight - 2);
+    const y = barHeight - 1 - (fromHalfBits(table[4 * i + 3]) / maxAlpha) * (barHeight - 2);
     if (x === 0) ctx.moveTo(margin + x, y);
     else ctx.lineTo(margin + x, y);
   }

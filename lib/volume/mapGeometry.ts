@@ -81,5 +81,13 @@ export function mapRayGeometry(projection: MapProjection, layout: VolumeLayout):
       const t = ray.direction[0] < 0 ? (layout.heightOffsetM - ray.origin[0]) / ray.direction[0] : -1;
       return t > 0 ? t : Infinity;
     },
+    // A map metre east is cos φ metres on the ground in both projections; north, cos φ on Web Mercator and 1 on the
+    // geographic projection; heights are drawn metres.
+    metresPerUnit(ray: Ray, t: number): number {
+      const z = ray.origin[2] + t * ray.direction[2];
+      const cosLatitude = Math.cos(mercator ? 2 * Math.atan(Math.exp(z / a)) - Math.PI / 2 : z / a);
+      const [up, east, north] = ray.direction;
+      return Math.hypot(up, east * cosLatitude, north * (mercator ? cosLatitude : 1));
+    },
   };
 }

@@ -1,9 +1,12 @@
 /**
- * The transfer function: colour and opacity stops → a 256-texel RGBA8 lookup
+ * The transfer function: colour and opacity stops → a 256-texel RGBA16F lookup
  * table that the shader samples linearly, and the same lookup on the CPU (so
- * the reference ray caster sees the very bytes the GPU sees).
+ * the reference ray caster sees the very values the GPU sees). Half floats, not
+ * bytes: an 8-bit table holds no opacity between 0 and 1/255, and faint air over
+ * a long ray needs less (docs/accuracy.md, the stability studies).
  */
 import { Color, DeveloperError } from "cesium";
+import { fromHalfBits, toHalfBits } from "../data/halfFloat";
 import { TRANSFER_FUNCTION_SIZE, type ColorStop, type OpacityStop } from "./volumeTypes";
 
 const scratchColor = new Color();
@@ -72,22 +75,23 @@ function interpolateStops<T extends { position: number }>(
 }
 
 /**
- * Writes the lookup table (RGBA8, TRANSFER_FUNCTION_SIZE texels; texel i holds x = i / (size − 1)) into `result`.
- * Colour is not premultiplied; alpha is the opacity per voxel of path length.
+ * Writes the lookup table (RGBA half floats as IEEE binary16 bits, TRANSFER_FUNCTION_SIZE texels; texel i holds
+ * x = i / (size − 1)) into `result`. Colour is not premultiplied; alpha is the opacity of one opacity length of path
+ * (`opacityLengthM`). Half floats keep 11 significant bits down to 6.1e-5: 0.002 is stored as 0.0020008.
  */
 export function buildTransferFunction(
   colorStops: readonly ColorStop[],
   opacityStops: readonly OpacityStop[],
-  result: Uint8Array,
-): Uint8Array {
+  result: Uint16Array,
+): Uint16Array {
   const colors = colorStops.map((stop, i) => parseColor(stop.color, `colorStops[${i}].color`, [0, 0, 0]));
   const indexed = colorStops.map((stop, i) => ({ position: stop.position, rgb: colors[i] }));
   for (let i = 0; i < TRANSFER_FUNCTION_SIZE; i++) {
     const x = i / (TRANSFER_FUNCTION_SIZE - 1);
     for (let c = 0; c < 3; c++) {
-      result[4 * i + c] = Math.round(255 * interpolateStops(indexed, x, (s, ch) => s.rgb[ch], c));
+      result[4 * i + c] = toHalfBits(interpolateStops(indexed, x, (s, ch) => s.rgb[ch], c));
     }
-    result[4 * i + 3] = Math.round(255 * interpolateStops(opacityStops, x, (s) => s.opacity, 0));
+    result[4 * i + 3] = toHalfBits(interpolateStops(opacityStops, x, (s) => s.opacity, 0));
   }
   return result;
 }
@@ -96,11 +100,12 @@ export function buildTransferFunction(
  * The table as the GPU's linear filter reads it at normalized value x ∈ [0, 1] (texel centres at (i + ½)/size, the
  * shader remaps x onto them), RGBA in [0, 1] written into `result`.
  */
-export function lookupTransferFunction(table: Uint8Array, x: number, result: Float64Array | number[]): void {
+export function lookupTransferFunction(table: Uint16Array, x: number, result: Float64Array | number[]): void {
   const p = Math.min(1, Math.max(0, x)) * (TRANSFER_FUNCTION_SIZE - 1);
   const i = Math.min(TRANSFER_FUNCTION_SIZE - 2, Math.floor(p));
   const f = p - i;
   for (let c = 0; c < 4; c++) {
-    result[c] = (table[4 * i + c] + (table[4 * i + 4 + c] - table[4 * i + c]) * f) / 255;
+    const a = fromHalfBits(table[4 * i + c]);
+    result[c] = a + (fromHalfBits(table[4 * i + 4 + c]) - a) * f;
   }
 }

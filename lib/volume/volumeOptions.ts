@@ -71,6 +71,11 @@ const valueRangeOption: OptionSpec<readonly [number, number] | undefined, unknow
   },
 };
 
+const opacityLengthOption: OptionSpec<number | undefined, unknown> = {
+  default: undefined,
+  check: (value, name, who) => checkNumber(who, name, value, 1, 1e7),
+};
+
 const CLIP_KEYS = ["west", "south", "east", "north", "minimumHeightM", "maximumHeightM"];
 
 const clipOption: OptionSpec<ClipBounds, unknown> = {
@@ -159,7 +164,7 @@ export const VOLUME_OPTIONS: OptionTable<VolumeOptionValues, VolumeOptionContext
   jitter: booleanOption(false),
   /** Data heights are multiplied by this before drawing (the paper exaggerates); then by scene.verticalExaggeration. */
   heightExaggeration: HEIGHT_EXAGGERATION_OPTION,
-  /** Colour ramp, red high through blue low as in the paper, positions in [0, 1] of `valueRange`. Re-uploads 1 KiB. */
+  /** Colour ramp, red high through blue low as in the paper, positions in [0, 1] of `valueRange`. Re-uploads 2 KiB. */
   colorStops: stopsOption<ColorStop>(
     Object.freeze([
       { position: 0, color: [0.0, 0.0, 1.0] },
@@ -170,7 +175,10 @@ export const VOLUME_OPTIONS: OptionTable<VolumeOptionValues, VolumeOptionContext
     ] as const),
     "color",
   ),
-  /** Opacity per voxel of path length, so calm air is clear and the eyewall dense. Re-uploads 1 KiB. */
+  /**
+   * Opacity of `opacityLengthM` of path, so calm air is clear and the eyewall dense. Each step is corrected for its
+   * own length in metres (docs/volume.md, "Opacity per metre"). Re-uploads 2 KiB.
+   */
   opacityStops: stopsOption<OpacityStop>(
     Object.freeze([
       { position: 0, opacity: 0 },
@@ -179,6 +187,11 @@ export const VOLUME_OPTIONS: OptionTable<VolumeOptionValues, VolumeOptionContext
     ]),
     "opacity",
   ),
+  /**
+   * The path length, metres of the drawn scene (heights exaggerated), whose opacity the stops give, 1 m – 10,000 km;
+   * default (undefined here) one latitude cell of the field's finest level (111 km for 1°, 27.8 km for 0.25°).
+   */
+  opacityLengthM: opacityLengthOption,
   /** [min, max] in the variable's units mapped onto the stops; default (undefined here) the variable's [min, max]. */
   valueRange: valueRangeOption,
   /** Sections, degrees and data metres; {} (the default) draws the whole domain. */

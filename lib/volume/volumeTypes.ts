@@ -79,6 +79,8 @@ export interface TyphoonVolumeOptions {
   readonly heightExaggeration?: number;
   readonly colorStops?: readonly ColorStop[];
   readonly opacityStops?: readonly OpacityStop[];
+  /** The path length, drawn metres, that the opacity stops' opacity is for; default one latitude cell of the finest level. */
+  readonly opacityLengthM?: number;
   /** [min, max] in the variable's units; default the variable's range. */
   readonly valueRange?: readonly [number, number];
   readonly clip?: ClipBounds;
@@ -107,6 +109,8 @@ export interface VolumeOptionValues {
   heightExaggeration: number;
   colorStops: readonly ColorStop[];
   opacityStops: readonly OpacityStop[];
+  /** Undefined only in the defaults: one latitude cell of the field's finest level stands in. */
+  opacityLengthM: number | undefined;
   /** Undefined only in the defaults: the variable's [min, max] stands in. */
   valueRange: readonly [number, number] | undefined;
   clip: ClipBounds;
@@ -117,8 +121,14 @@ export interface VolumeOptionValues {
   fusionLambda: number;
 }
 
-/** The resolved options of one primitive: its value range is known (the variable's when none was given). */
-export type ResolvedVolumeOptions = VolumeOptionValues & { valueRange: readonly [number, number] };
+/**
+ * The resolved options of one primitive: its value range and opacity length are known (the variable's range and the
+ * finest level's latitude cell when none was given).
+ */
+export type ResolvedVolumeOptions = VolumeOptionValues & {
+  valueRange: readonly [number, number];
+  opacityLengthM: number;
+};
 
 /** Entries of the height → level lookup table the shader interpolates (a multiple of 4: it is sent as vec4s). */
 export const HEIGHT_TABLE_SIZE = 128;

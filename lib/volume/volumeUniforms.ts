@@ -37,6 +37,7 @@ export class VolumeUniforms {
   readonly heightMap = new Cartesian4();
   readonly heightTable: Cartesian4[] = Array.from({ length: HEIGHT_TABLE_SIZE / 4 }, () => new Cartesian4());
   readonly march = new Cartesian4();
+  inverseOpacityLength = 1;
   maximumSamples = 1;
   readonly silhouette = new Cartesian2();
   /** 2D and Columbus view: the map projection (see sceneModeBounds.ts) and the drawn box in map coordinates. */
@@ -82,6 +83,7 @@ export class VolumeUniforms {
     u_heightMap: () => this.heightMap,
     u_heightTable: () => this.heightTable,
     u_march: () => this.march,
+    u_inverseOpacityLength: () => this.inverseOpacityLength,
     u_maximumSamples: () => this.maximumSamples,
     u_silhouette: () => this.silhouette,
     u_mapProjection: () => this.mapProjection,
@@ -141,6 +143,7 @@ export class VolumeUniforms {
       this.march,
     );
     this.maximumSamples = options.maximumSamples;
+    this.inverseOpacityLength = 1 / options.opacityLengthM;
     const [min, max] = options.valueRange;
     Cartesian2.fromElements(min, 1 / (max - min), this.valueRange);
     const { silhouette, edges } = options;

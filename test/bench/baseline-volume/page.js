@@ -2,8 +2,8 @@
 // the sample typhoon, the same speed field, bounds, transfer function and opacity model, in one page.
 // The VoxelPrimitive gets a single-tile provider on the ELLIPSOID shape. Its heights are uniform, so the field's
 // irregular pressure levels are resampled onto nz evenly spaced heights (each value is what our volume samples there).
-// Its custom shader reads the same RGBA8 transfer-function table and corrects opacity for each step's length in
-// voxels of the original grid, as our shader does; a second custom shader counts its samples per ray.
+// Its custom shader reads the same half-float transfer-function table and corrects opacity for each step's length in
+// metres, as our shader does; a second custom shader counts its samples per ray.
 // Both images are compared with the same reference (ours, manual trilinear in float32, a 16 times smaller step).
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
@@ -45,16 +45,15 @@ function resampleUniform(values, [nx, ny, nz], heights, nzUniform) {
 
 /**
  * Fragment shader of the VoxelPrimitive: our transfer function, and our opacity correction. Our shader lets a step
- * of k voxels through (1 − α)^k, k = the ray's length in voxels of the grid / its samples; so a metre of the ray
- * weighs its voxels per metre, one figure per ray, read here from a per-pixel texture made by our CPU ray caster.
+ * of ℓ opacity lengths through (1 − α)^ℓ, ℓ = the step's metres / opacityLengthM; the VoxelPrimitive's step
+ * (travelDistance) is in metres too.
  */
 const SHADING_SHADER = `
 void fragmentMain(FragmentInput fsInput, inout czm_modelMaterial material) {
     float x = clamp((fsInput.metadata.speed - u_valueRange.x) * u_valueRange.y, 0.0, 1.0);
     vec4 tf = texture(u_table, vec2((x * 255.0 + 0.5) / 256.0, 0.5));
-    float voxelsPerMetre = texelFetch(u_voxelsPerMetre, ivec2(gl_FragCoord.xy), 0).r;
     material.diffuse = tf.rgb;
-    material.alpha = 1.0 - pow(max(1.0 - tf.a, 0.0), fsInput.voxel.travelDistance * voxelsPerMetre);
+    material.alpha = 1.0 - pow(max(1.0 - tf.a, 0.0), fsInput.voxel.travelDistance * u_inverseOpacityLength);
 }`;
 
 const COUNTING_SHADER = `
@@ -142,7 +141,7 @@ export async function runVolumeBaseline(spec) {
   for (const m of maskOf(reference, 2)) covered += m;
 
   // Our CPU ray caster on the pixel rays, the field read as 0 (clear) so that no ray ends early: calls
-  // visit(x, y, samples, first t, last t) for each ray that meets the volume.
+  // visit(samples) for each ray that meets the volume.
   const layout = layoutOf(viewer, field, volume, textures);
   const clearSource = { value: () => 0 };
   const marchPixels = (stepVoxels, every, visit) => {
@@ -154,46 +153,25 @@ export async function runVolumeBaseline(spec) {
       earlyTerminationAlpha: 2,
       valueRange: volume.valueRange,
       table: volume.transferFunctionTable,
+      opacityLengthM: volume.opacityLengthM,
       sampleOffset: 0.5,
     };
     const pixel = new Float64Array(4);
-    let first;
-    let last = 0;
-    const track = (t) => {
-      if (first === undefined) first = t;
-      last = t;
-      return true;
-    };
-    forEveryPixelRay(viewer.camera, spec.width, spec.height, every, (x, y, ray) => {
-      first = undefined;
-      const samples = CesiumTyphoon.marchRay(ray, layout, clearSource, settings, pixel, track);
-      if (samples > 0) visit(x, y, samples, first, last);
+    forEveryPixelRay(viewer.camera, spec.width, spec.height, every, (_x, _y, ray) => {
+      const samples = CesiumTyphoon.marchRay(ray, layout, clearSource, settings, pixel);
+      if (samples > 0) visit(samples);
     });
   };
   /** Our mean samples per ray at `stepVoxels`, from every fourth pixel of every fourth row. */
   const ourSamplesPerRay = (stepVoxels) => {
     let sum = 0;
     let rays = 0;
-    marchPixels(stepVoxels, 4, (x, y, samples) => {
+    marchPixels(stepVoxels, 4, (samples) => {
       sum += samples;
       rays++;
     });
     return rays === 0 ? 0 : sum / rays;
   };
-  /**
-   * Each pixel's voxels per metre of its ray (rows from the bottom, as textures are), from a march of fine steps:
-   * n samples of k = 0.02 voxels cover the ray, so it is between (n − 1)k and nk voxels long, over n·dt metres.
-   */
-  const voxelsPerMetre = () => {
-    const k = 0.02;
-    const rate = new Float32Array(spec.width * spec.height);
-    marchPixels(k, 1, (x, y, n, first, last) => {
-      const metres = n > 1 ? ((last - first) * n) / (n - 1) : 0;
-      if (metres > 0) rate[x + spec.width * (spec.height - 1 - y)] = (n * k) / metres;
-    });
-    return rate;
-  };
-
   const ours = [];
   for (const config of spec.ours) {
     Object.assign(volume, config);
@@ -206,16 +184,6 @@ export async function runVolumeBaseline(spec) {
   const table = volume.transferFunctionTable;
   const rad = Cesium.Math.toRadians;
   const { west, south, east, north } = textures.bounds;
-  const rate = new Cesium.TextureUniform({
-    typedArray: voxelsPerMetre(),
-    width: spec.width,
-    height: spec.height,
-    pixelFormat: Cesium.PixelFormat.RED,
-    pixelDatatype: Cesium.PixelDatatype.FLOAT,
-    minificationFilter: Cesium.TextureMinificationFilter.NEAREST,
-    magnificationFilter: Cesium.TextureMagnificationFilter.NEAREST,
-    repeat: false,
-  });
   const exaggeration = volume.heightExaggeration;
   const voxels = [];
   for (const nz of spec.voxelLevels) {
@@ -250,12 +218,13 @@ export async function runVolumeBaseline(spec) {
             typedArray: table,
             width: table.length / 4,
             height: 1,
+            pixelDatatype: Cesium.PixelDatatype.HALF_FLOAT,
             minificationFilter: Cesium.TextureMinificationFilter.LINEAR,
             magnificationFilter: Cesium.TextureMagnificationFilter.LINEAR,
             repeat: false,
           }),
         },
-        u_voxelsPerMetre: { type: Cesium.UniformType.SAMPLER_2D, value: rate },
+        u_inverseOpacityLength: { type: Cesium.UniformType.FLOAT, value: 1 / volume.opacityLengthM },
         u_valueRange: { type: Cesium.UniformType.VEC2, value: new Cesium.Cartesian2(vMin, 1 / (vMax - vMin)) },
       },
     });

@@ -48,6 +48,7 @@ async function peakSampler(viewer, field, volume, textures, spec) {
       earlyTerminationAlpha: 2,
       valueRange: volume.valueRange,
       table: volume.transferFunctionTable,
+      opacityLengthM: volume.opacityLengthM,
       sampleOffset: 0.5,
     };
     const peaks = [];

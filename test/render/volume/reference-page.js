@@ -88,6 +88,7 @@ export async function runReference(spec) {
       earlyTerminationAlpha: volume.earlyTerminationAlpha,
       valueRange: volume.valueRange,
       table: volume.transferFunctionTable,
+      opacityLengthM: volume.opacityLengthM,
       sampleOffset: 0.5,
     };
     const cpu = CesiumTyphoon.renderReferenceImage(

@@ -26,6 +26,8 @@ beforeAll(async () => {
   manifests.sample = await makeSampleTiles("sample");
   // The same storm model over 165° E – 165° W: the box and its textures cross the antimeridian.
   manifests.antimeridian = await makeSampleTiles("antimeridian", { bbox: "165,5,195,30" });
+  // Far north, where the map's stretch is twofold: the opacity per metre must undo it step by step.
+  manifests.north = await makeSampleTiles("north", { bbox: "100,50,140,70" });
   harness = await openHarness();
 });
 afterAll(async () => {
@@ -104,7 +106,17 @@ describe.each([
     { east: -178 },
     { sceneMode: "columbus" },
   ],
-])("GPU matches the CPU reference: %s", (_name, tiles, camera, extra, controlClip, mode) => {
+  // At 50–70° N a map metre is 0.64–0.34 metres on the ground, east and (Web Mercator) north: each step's opacity is
+  // taken back to metres with the projection's local scale, as the twin does.
+  [
+    "Columbus view on Web Mercator at 50–70° N",
+    "north",
+    { longitude: 120, latitude: 38, height: 2.5e6, heading: 0, pitch: -40 },
+    UNIFORM_OPACITY,
+    { north: 58 },
+    { sceneMode: "columbus", mapProjection: "web-mercator" },
+  ],
+])("GPU matches the CPU reference: %s", (name, tiles, camera, extra, controlClip, mode) => {
   let result;
   beforeAll(async () => {
     result = await run({
@@ -127,13 +139,18 @@ describe.each([
   });
 
   test("the modes are different shader paths: nearest and hybrid images differ from trilinear's", () => {
-    if (controlClip) return expect(result.modeDifference.nearest).toBe(0); // a uniform field looks the same in all
+    // A (nearly) uniform field looks the same in all.
+    if (controlClip) return expect(result.modeDifference.nearest).toBeLessThan(0.01);
     expect(result.modeDifference.nearest).toBeGreaterThan(0.1);
     expect(result.modeDifference.hybrid).toBeGreaterThan(0);
   });
 
   test.each(MODES)("%s: within tolerance of the CPU image, and the wrong time step is not", (mode) => {
     const r = result.results[mode];
+    console.log(
+      `${name}, ${mode}: mean ${r.mean.toFixed(2)}, worst ${r.max.toFixed(1)}, past 8 ${(100 * r.over8Ratio).toFixed(2)} %; ` +
+        `control mean ${r.control.mean.toFixed(2)}`,
+    );
     expect(r.coveredRatio).toBeGreaterThan(0.15);
     expect(r.mean).toBeLessThanOrEqual(TOLERANCE[mode].mean);
     expect(r.over8Ratio).toBeLessThanOrEqual(TOLERANCE[mode].over8Ratio);

@@ -84,7 +84,8 @@ describe("TyphoonVolumePrimitive options", () => {
 
   test("every option is a property read from one resolved object, checked against VOLUME_OPTIONS", () => {
     const volume = new TyphoonVolumePrimitive({ field, variable: "u", pickOpacity: 0.5, stepVoxels: 2 });
-    for (const name of Object.keys(VOLUME_OPTIONS).filter((n) => n !== "valueRange")) {
+    // The two whose default is read off the field are checked below.
+    for (const name of Object.keys(VOLUME_OPTIONS).filter((n) => n !== "valueRange" && n !== "opacityLengthM")) {
       const given = name === "pickOpacity" ? 0.5 : name === "stepVoxels" ? 2 : VOLUME_DEFAULTS[name as "show"];
       expect(volume[name as keyof TyphoonVolumePrimitive]).toEqual(name === "variable" ? "u" : given);
     }
@@ -96,6 +97,18 @@ describe("TyphoonVolumePrimitive options", () => {
       /silhouette.exponent must be a number in \[0.1, 64\]/,
     );
     expect(volume.silhouette.strength).toBe(0.1);
+  });
+
+  test("opacityLengthM defaults to one latitude cell of the finest level, and undefined sets that back", () => {
+    const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
+    const cellM = (field.grid.latitude.step * Math.PI * 6378137) / 180;
+    expect(volume.opacityLengthM).toBeCloseTo(cellM, 6);
+    volume.opacityLengthM = 5000;
+    expect(volume.opacityLengthM).toBe(5000);
+    expect(() => (volume.opacityLengthM = 0)).toThrow(/opacityLengthM must be a number in \[1, 10000000\]/);
+    volume.opacityLengthM = undefined;
+    expect(volume.opacityLengthM).toBeCloseTo(cellM, 6);
+    expect(new TyphoonVolumePrimitive({ field, variable: "u", opacityLengthM: 250 }).opacityLengthM).toBe(250);
   });
 
   test("earlyTerminationAlpha 1 (never early) is allowed", () => {
@@ -110,9 +123,10 @@ describe("TyphoonVolumePrimitive options", () => {
 
   test("the transfer-function table follows its stops at run time", () => {
     const volume = new TyphoonVolumePrimitive({ field, variable: "u" });
-    expect(volume.transferFunctionTable[2]).toBe(255); // blue at the low end
+    // Half-float bits: 0x3c00 is 1.
+    expect(volume.transferFunctionTable[2]).toBe(0x3c00); // blue at the low end
     volume.colorStops = [{ position: 0, color: "red" }];
-    expect(Array.from(volume.transferFunctionTable.subarray(0, 3))).toEqual([255, 0, 0]);
+    expect(Array.from(volume.transferFunctionTable.subarray(0, 3))).toEqual([0x3c00, 0, 0]);
   });
 });
 

@@ -1,6 +1,7 @@
 import { marchRay, volumeSource, type MarchSettings } from "../../../../lib/volume/cpuRayCaster";
 import { sampleNearest, sampleTrilinear, type VolumeValues } from "../../../../lib/volume/cpuSampling";
 import { cartesianFromGeodetic, type Ray } from "../../../../lib/volume/shellGeometry";
+import { fromHalfBits } from "../../../../lib/data/halfFloat";
 import { buildTransferFunction } from "../../../../lib/volume/transferFunction";
 import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeTypes";
 import { createLayout, updateLayout } from "../../../../lib/volume/volumeLayout";
@@ -18,14 +19,17 @@ function volumeOf(f: (i: number, j: number, k: number) => number, weight = 0): V
   return { values0: values, values1: values.map((v) => v + 10), weight, size };
 }
 
-/** A table with constant colour and constant opacity a per voxel. */
-function constantTable(a: number): Uint8Array {
+/** A table with constant colour and constant opacity a per opacity length. */
+function constantTable(a: number): Uint16Array {
   return buildTransferFunction(
     [{ position: 0, color: [1, 1, 1] }],
     [{ position: 0, opacity: a }],
-    new Uint8Array(TRANSFER_FUNCTION_SIZE * 4),
+    new Uint16Array(TRANSFER_FUNCTION_SIZE * 4),
   );
 }
+
+/** One opacity length: 100 km, a level of the column below (1 km of data height × 100). */
+const OPACITY_LENGTH_M = 100_000;
 
 function settings(overrides: Partial<MarchSettings> = {}): MarchSettings {
   return {
@@ -36,6 +40,7 @@ function settings(overrides: Partial<MarchSettings> = {}): MarchSettings {
     earlyTerminationAlpha: 1,
     valueRange: [0, 100],
     table: constantTable(0.2),
+    opacityLengthM: OPACITY_LENGTH_M,
     sampleOffset: 0.5,
     ...overrides,
   };
@@ -57,9 +62,9 @@ const down: Ray = {
 const rgba = new Float64Array(4);
 
 describe("CPU reference ray caster", () => {
-  test("compositing a uniform column gives 1 − (1 − a)^voxels (Eq. 2–3, corrected), whatever the step", () => {
-    const tableAlpha = Math.round(0.2 * 255) / 255;
-    // The column runs from level 0 to level 3: 3 voxels of the 4 texel-centred levels.
+  test("compositing a uniform column gives 1 − (1 − a)^(length / opacity length) (Eq. 2–3, corrected), whatever the step", () => {
+    const tableAlpha = fromHalfBits(constantTable(0.2)[3]);
+    // The column runs from the box's top to its floor: 300 km drawn, 3 opacity lengths.
     const expected = 1 - Math.pow(1 - tableAlpha, 3);
     for (const stepVoxels of [0.1, 0.5, 1.5]) {
       marchRay(down, layout, volumeSource(volumeOf(() => 50)), settings({ stepVoxels }), rgba);
@@ -67,6 +72,32 @@ describe("CPU reference ray caster", () => {
       // Premultiplied white: colour equals opacity.
       expect(rgba[0]).toBeCloseTo(rgba[3], 12);
     }
+  });
+
+  test("opacity follows metres, not voxels: thin and thick levels of the same depth weigh the same", () => {
+    // The same 300 km column on levels crowded at the bottom: the ray crosses the same metres and the same 3 voxels
+    // but spends them differently; per metre the result is the same. A horizontal ray of the same length through the
+    // box crosses 2.8 voxels of 1° cells, and gathers the same opacity too.
+    const uniform = volumeSource(volumeOf(() => 50));
+    marchRay(down, layout, uniform, settings(), rgba);
+    const vertical = rgba[3];
+    const crowded = createLayout();
+    updateLayout(crowded, bounds, size, [0, 200, 600, 3000], {}, 100, 1, 0);
+    marchRay(down, crowded, uniform, settings(), rgba);
+    expect(rgba[3]).toBeCloseTo(vertical, 9);
+    // East along 15° N at 150 km drawn height, from 112° to a point 300 km of chord further.
+    const origin = cartesianFromGeodetic(112 * D, 15 * D, 150_000, [0, 0, 0]);
+    const toward = cartesianFromGeodetic(118 * D, 15 * D, 150_000, [0, 0, 0]);
+    const d = toward.map((v, i) => v - origin[i]);
+    const length = Math.hypot(...d);
+    const east: Ray = { origin, direction: [d[0] / length, d[1] / length, d[2] / length] };
+    let t = 0;
+    marchRay(east, layout, uniform, settings({ stepVoxels: 0.05 }), rgba, (at, _value, alpha) => {
+      t = at;
+      return alpha < vertical;
+    });
+    expect(t).toBeGreaterThan(290_000);
+    expect(t).toBeLessThan(310_000);
   });
 
   test("early termination stops the ray once the opacity reaches the threshold", () => {
@@ -107,7 +138,7 @@ describe("CPU reference ray caster", () => {
           { position: 0, opacity: 0.1 },
           { position: 1, opacity: 0.4 },
         ],
-        new Uint8Array(TRANSFER_FUNCTION_SIZE * 4),
+        new Uint16Array(TRANSFER_FUNCTION_SIZE * 4),
       ),
       stepVoxels: 0.2,
     });

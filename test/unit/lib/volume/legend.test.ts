@@ -3,7 +3,8 @@ import { drawVolumeLegend } from "../../../../lib/volume/legend";
 import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeTypes";
 import { CHAR_PX, fakeCanvas, smallestGapPx } from "../legend/fake-canvas";
 
-const table = new Uint8Array(TRANSFER_FUNCTION_SIZE * 4).fill(255);
+// Half-float 1.0 in every channel.
+const table = new Uint16Array(TRANSFER_FUNCTION_SIZE * 4).fill(0x3c00);
 
 function legendAt(widthPx: number) {
   const fake = fakeCanvas(widthPx, 34);

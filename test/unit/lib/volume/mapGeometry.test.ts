@@ -1,7 +1,9 @@
 // The CPU twin on the 2D / Columbus view map: a column straight down the map box composites exactly as the same
-// column down the globe's shell (opacity is per voxel: the projection changes nothing of it); the inverse projection
-// gives back the longitude and latitude projected; rays beside the box, and past the map's edge, are handled.
+// column down the globe's shell, and a ray east across the map box gathers the opacity of the ground's length of the
+// box at its latitude (opacity is per metre on the ground, not per map metre); the inverse projection gives back the
+// longitude and latitude projected; rays beside the box, and past the map's edge, are handled.
 import { Cartographic, GeographicProjection, WebMercatorProjection } from "cesium";
+import { fromHalfBits } from "../../../../lib/data/halfFloat";
 import { GLOBE_GEOMETRY, marchRay, volumeSource, type MarchSettings } from "../../../../lib/volume/cpuRayCaster";
 import { mapRayGeometry } from "../../../../lib/volume/mapGeometry";
 import { cartesianFromGeodetic, type Geodetic, type Ray } from "../../../../lib/volume/shellGeometry";
@@ -43,8 +45,9 @@ const settings: MarchSettings = {
       { position: 0, opacity: 0.05 },
       { position: 1, opacity: 0.6 },
     ],
-    new Uint8Array(TRANSFER_FUNCTION_SIZE * 4),
+    new Uint16Array(TRANSFER_FUNCTION_SIZE * 4),
   ),
+  opacityLengthM: 100_000,
   sampleOffset: 0.5,
 };
 
@@ -99,6 +102,35 @@ describe.each([
       expect(mapSamples).toBe(globeSamples);
       for (let c = 0; c < 4; c++) expect(onMap[c]).toBeCloseTo(onGlobe[c], 6);
       expect(onMap[3]).toBeGreaterThan(0.1);
+    }
+  });
+
+  test("a ray east across the box gathers the opacity of the box's length on the ground, not on the map", () => {
+    const uniform = volumeSource({
+      values0: new Float32Array(values.length).fill(50),
+      values1: values,
+      weight: 0,
+      size,
+    });
+    const flat = {
+      ...settings,
+      table: buildTransferFunction(
+        [{ position: 0, color: [1, 1, 1] }],
+        [{ position: 0, opacity: 0.05 }],
+        new Uint16Array(TRANSFER_FUNCTION_SIZE * 4),
+      ),
+    };
+    const a = projection.ellipsoid.maximumRadius;
+    for (const lat of [11, 15, 19]) {
+      const p = projection.project(Cartographic.fromDegrees(100, lat));
+      // 150 km up (1.5 km of data height at 100×), eastward on the map: along a parallel.
+      const ray: Ray = { origin: [150_000, p.x, p.y], direction: [0, 1, 0] };
+      const result = new Float64Array(4);
+      marchRay(ray, layout, uniform, flat, result, undefined, geometry);
+      const groundM = a * Math.cos(lat * D) * 10 * D;
+      const stored = fromHalfBits(flat.table[3]);
+      expect(result[3]).toBeCloseTo(1 - (1 - stored) ** (groundM / flat.opacityLengthM), 6);
+      expect(result[3]).toBeGreaterThan(0.3);
     }
   });
 

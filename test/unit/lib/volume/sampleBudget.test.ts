@@ -39,8 +39,9 @@ const settings: MarchSettings = {
   table: buildTransferFunction(
     [{ position: 0, color: [1, 1, 1] }],
     [{ position: 0, opacity: 0.01 }],
-    new Uint8Array(TRANSFER_FUNCTION_SIZE * 4),
+    new Uint16Array(TRANSFER_FUNCTION_SIZE * 4),
   ),
+  opacityLengthM: 100_000,
   sampleOffset: 0.5,
 };
 

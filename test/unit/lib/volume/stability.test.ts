@@ -1,7 +1,8 @@
 // Where the volume's methods fail (issue 8's stability studies), measured on the CPU twin of the ray caster
 // (lib/volume/cpuRayCaster.ts), which test/render/volume/reference.test.js holds to the GPU image in every mode:
 // the hybrid interpolation clipping a narrow eyewall peak as its spacing s grows, a step too long for a thin
-// transfer-function band, and long rays through air whose opacity per voxel is below the table's 8-bit resolution.
+// transfer-function band, and long rays through air whose opacity per opacity length is below 1/255 (which an 8-bit
+// table could not hold: 0.866 against 0.642 exact before the table became half floats).
 import { marchRay, volumeSource, type MarchSettings } from "../../../../lib/volume/cpuRayCaster";
 import type { VolumeValues } from "../../../../lib/volume/cpuSampling";
 import { cartesianFromGeodetic, type Ray } from "../../../../lib/volume/shellGeometry";
@@ -34,9 +35,12 @@ function eastward(degrees: number, nx: number) {
   return { layout, ray };
 }
 
-function table(stops: { position: number; opacity: number }[]): Uint8Array {
-  return buildTransferFunction([{ position: 0, color: [1, 1, 1] }], stops, new Uint8Array(TRANSFER_FUNCTION_SIZE * 4));
+function table(stops: { position: number; opacity: number }[]): Uint16Array {
+  return buildTransferFunction([{ position: 0, color: [1, 1, 1] }], stops, new Uint16Array(TRANSFER_FUNCTION_SIZE * 4));
 }
+
+/** About one voxel of the 64-voxel columns along the ray (16° / 64 at the equator, 150 km up). */
+const OPACITY_LENGTH_M = 28_500;
 
 function settings(overrides: Partial<MarchSettings>): MarchSettings {
   return {
@@ -47,6 +51,7 @@ function settings(overrides: Partial<MarchSettings>): MarchSettings {
     earlyTerminationAlpha: 1,
     valueRange: [0, 100],
     table: table([{ position: 0, opacity: 0 }]),
+    opacityLengthM: OPACITY_LENGTH_M,
     sampleOffset: 0.5,
     ...overrides,
   };
@@ -124,28 +129,30 @@ describe("a step too long skips a thin band of the transfer function", () => {
   });
 });
 
-describe("long rays through faint air: the table's 8-bit opacity", () => {
-  // 0.2 % opacity per voxel; the RGBA8 table holds multiples of 1/255 (0.39 %), so each voxel is rounded.
-  const perVoxel = 0.002;
+describe("long rays through faint air: opacities below 1/255 per opacity length", () => {
+  // 0.2 % opacity per opacity length (an 8-bit table held multiples of 1/255 = 0.39 %, and doubled it); the ray
+  // crosses 512 voxels, and about as many opacity lengths.
+  const perLength = 0.002;
   const nx = 512;
   const { values } = column(nx, () => 50);
   const { layout, ray } = eastward(16, nx);
-  const faint = table([{ position: 0, opacity: perVoxel }]);
+  const faint = table([{ position: 0, opacity: perLength }]);
+  const lengthM = (16 * Math.PI * (6378137 + 150_000)) / 180 / nx;
 
-  test("the accumulated opacity of a 512-voxel ray is off by the rounding of each voxel's opacity, compounded", () => {
-    let voxels = 0;
-    marchRay(ray, layout, volumeSource(values), settings({ table: faint }), rgba, () => {
-      voxels += 0.5;
+  test("the accumulated opacity of a 512-length ray matches the exact 1 − (1 − a)^lengths within 0.01", () => {
+    const ts: number[] = [];
+    marchRay(ray, layout, volumeSource(values), settings({ table: faint, opacityLengthM: lengthM }), rgba, (t) => {
+      ts.push(t);
       return true;
     });
-    const exact = 1 - (1 - perVoxel) ** voxels;
-    const stored = faint[3] / 255;
+    const dt = ts[1] - ts[0];
+    const lengths = (ts.length * dt) / lengthM;
+    const exact = 1 - (1 - perLength) ** lengths;
     console.log(
-      `faint air over ${voxels} voxels: α ${rgba[3].toFixed(3)} against ${exact.toFixed(3)} exact ` +
-        `(per voxel ${perVoxel} is stored as ${stored.toFixed(4)})`,
+      `faint air over ${lengths.toFixed(1)} opacity lengths: α ${rgba[3].toFixed(4)} against ${exact.toFixed(4)} exact`,
     );
-    expect(voxels).toBeGreaterThan(400);
-    expect(Math.abs(rgba[3] - (1 - (1 - stored) ** voxels))).toBeLessThan(0.01);
-    expect(Math.abs(rgba[3] - exact)).toBeGreaterThan(0.1);
+    expect(lengths).toBeGreaterThan(400);
+    expect(exact).toBeGreaterThan(0.5);
+    expect(Math.abs(rgba[3] - exact)).toBeLessThan(0.01);
   });
 });

@@ -55,8 +55,10 @@ const settings = {
   table: buildTransferFunction(
     VOLUME_DEFAULTS.colorStops,
     VOLUME_DEFAULTS.opacityStops,
-    new Uint8Array(TRANSFER_FUNCTION_SIZE * 4),
+    new Uint16Array(TRANSFER_FUNCTION_SIZE * 4),
   ),
+  // One 1° latitude cell, the default for this grid.
+  opacityLengthM: 111_000,
   sampleOffset: 0.5,
 };
 
