@@ -64,13 +64,15 @@ export type {
 export type { VolumePickResult } from "./volume/volumePick";
 export { drawVolumeLegend, type VolumeLegendOptions } from "./volume/legend";
 export { formatUnits } from "./legend/formatUnits";
-export { buildTransferFunction } from "./volume/transferFunction";
+export { buildOpaqueAhead, buildTransferFunction, rangeMayBeOpaque } from "./volume/transferFunction";
+export { CELL_TEXELS } from "./field/cellRanges";
 export {
   renderReferenceImage,
   marchRay,
   volumeSource,
   GLOBE_GEOMETRY,
   type RayGeometry,
+  type EmptySpace,
   type MarchSettings,
   type RayAt,
   type SampleVisitor,

@@ -132,13 +132,16 @@ vec3 volumeCoordinates(vec3 positionWC) {
     return vec3(u, v, (level + 0.5) / u_volumeSize.z);
 }
 
-float volumeValue(vec3 positionWC, bool nearest) {
-    vec3 uvw = volumeCoordinates(positionWC);
+float volumeValueAt(vec3 uvw, bool nearest) {
 #if INTERPOLATION == INTERPOLATION_TRILINEAR
     return sampleHardware(uvw);
 #else
     return nearest ? sampleNearest(uvw) : sampleManual(uvw);
 #endif
+}
+
+float volumeValue(vec3 positionWC, bool nearest) {
+    return volumeValueAt(volumeCoordinates(positionWC), nearest);
 }
 
 bool isMissing(float value) {
@@ -218,9 +221,51 @@ void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
     float anchorV0 = 0.0;
     float anchorT1 = 0.0;
     float anchorV1 = 0.0;
+#ifdef EMPTY_SPACE
+    ivec3 cell0 = ivec3(-1);
+    ivec3 cell1 = ivec3(-1);
+    bool empty = false;
+    int previous = -1;
+    vec3 last0 = vec3(0.0);
+    vec3 last1 = vec3(0.0);
+    ivec3 cells = textureSize(u_cellRanges0, 0);
+#endif
     for (int i = 0; i < count; i++) {
         float t = tEnter + (float(i) + offset) * dt;
         vec3 positionWC = originWC + t * directionWC;
+#if INTERPOLATION != INTERPOLATION_HYBRID
+        vec3 uvw = volumeCoordinates(positionWC);
+#endif
+#ifdef EMPTY_SPACE
+        // A sample in cells with no value that has opacity adds nothing; so do the samples after it that stay in
+        // those cells, judged by the texel-space speed since the last sample checked, less one for the path's
+        // curvature: they are passed over unread.
+        vec3 uvw0;
+        vec3 uvw1;
+        stepCoordinates(uvw, uvw0, uvw1);
+        vec3 here0 = uvw0 * u_volumeSize;
+        vec3 here1 = uvw1 * u_volumeSize;
+        ivec3 c0 = cellOf(here0, cells);
+        ivec3 c1 = cellOf(here1, cells);
+        if (c0 != cell0 || c1 != cell1) {
+            cell0 = c0;
+            cell1 = c1;
+            empty = !cellsMayBeOpaque(c0, c1, u_valueRange);
+        }
+        int ahead = 0;
+        if (empty && previous >= 0) {
+            float gap = float(i - previous);
+            float inCell = min(samplesInCell(here0, (here0 - last0) / gap), samplesInCell(here1, (here1 - last1) / gap));
+            ahead = int(floor(min(inCell, float(count)))) - 1;
+        }
+        last0 = here0;
+        last1 = here1;
+        previous = i;
+        if (empty) {
+            i += max(ahead, 0);
+            continue;
+        }
+#endif
 #if INTERPOLATION == INTERPOLATION_HYBRID
         // Eq. 9: trilinear at every s-th sample and at the exit, linear in between.
         if (i - spacing * (i / spacing) == 0) {
@@ -233,9 +278,9 @@ void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
         float span = anchorT1 - anchorT0;
         float value = span > 0.0 ? anchorV0 + (anchorV1 - anchorV0) * (t - anchorT0) / span : anchorV0;
 #elif INTERPOLATION == INTERPOLATION_NEAREST
-        float value = volumeValue(positionWC, true);
+        float value = volumeValueAt(uvw, true);
 #else
-        float value = volumeValue(positionWC, false);
+        float value = volumeValueAt(uvw, false);
 #endif
         if (isMissing(value)) continue;
         vec4 sampleColor = classify(value, map ? stepUnits * mapMetresPerUnit(positionWC, directionWC) : stepUnits);

@@ -104,7 +104,7 @@ interface PrivateCesium {
   TextureMinificationFilter: { NEAREST: number; LINEAR: number };
   TextureMagnificationFilter: { NEAREST: number; LINEAR: number };
   TextureWrap: { CLAMP_TO_EDGE: number; REPEAT: number };
-  PixelFormat: { readonly RED: number; readonly RGBA: number; readonly DEPTH_STENCIL: number };
+  PixelFormat: { readonly RED: number; readonly RG: number; readonly RGBA: number; readonly DEPTH_STENCIL: number };
   PixelDatatype: {
     readonly HALF_FLOAT: number;
     readonly FLOAT: number;

@@ -2,14 +2,28 @@ import { LruCache } from "../data/cache";
 import { tilePlacementInto, type TilePlacement } from "../data/tileGrid";
 import type { Context, Texture3D } from "../cesium/types";
 import type { TileStore } from "./TileStore";
-import { createLevelTexture, uploadTile, type TextureFormat } from "./volumeTexture";
+import { addTileToRanges, cellGridSize, createCellRanges } from "./cellRanges";
+import {
+  createCellRangeTexture,
+  createLevelTexture,
+  uploadCellRanges,
+  uploadTile,
+  type TextureFormat,
+} from "./volumeTexture";
 
-/** One whole-level 3D texture and which of its tiles are on the GPU. */
+/** One whole-level 3D texture, which of its tiles are on the GPU, and its cells' value ranges (cellRanges.ts). */
 export interface LevelTexture {
   readonly texture: Texture3D;
   /** 1 for each tile (y · tilesX + x) uploaded. */
   readonly uploaded: Uint8Array;
+  /** (min, max) of each cell over the tiles uploaded, on the CPU. */
+  readonly ranges: Float32Array;
+  /** The same ranges on the GPU (RG32F, one texel a cell), for empty-space skipping. */
+  readonly rangeTexture: Texture3D;
 }
+
+// The GPU's copy rounds each value; R16F by up to 2⁻¹¹ of it. A cell's range is widened by that much.
+const HALF_FLOAT_SLACK = 2 ** -11;
 
 /**
  * Level textures on the GPU, one per (variable, time, level), each tile copied
@@ -19,12 +33,16 @@ export interface LevelTexture {
 export class TextureStore {
   private readonly cache: LruCache<number, LevelTexture>;
   private readonly placement: TilePlacement = { column0: 0, row0: 0, width: 0, height: 0, depth: 0 };
+  private readonly cells: [number, number, number] = [0, 0, 0];
 
   constructor(
     private readonly tiles: TileStore,
     budgetBytes: number,
   ) {
-    this.cache = new LruCache(budgetBytes, (_key, value) => value.texture.destroy());
+    this.cache = new LruCache(budgetBytes, (_key, value) => {
+      value.texture.destroy();
+      value.rangeTexture.destroy();
+    });
   }
 
   /** GPU bytes held now. */
@@ -55,10 +73,15 @@ export class TextureStore {
       const depth = manifest.grid.heights.length;
       const label = `${this.tiles.variableNames[variable]} at time ${timeIndex}, level ${level}`;
       const texture = createLevelTexture(context, format, meta.longitude.count, meta.latitude.count, depth, label);
-      entry = { texture, uploaded: new Uint8Array(meta.tilesX * meta.tilesY) };
-      this.cache.set(key, entry, meta.longitude.count * meta.latitude.count * depth * format.bytesPerSample);
+      const ranges = createCellRanges([texture.width, texture.height, texture.depth]);
+      const cells = cellGridSize([texture.width, texture.height, texture.depth], this.cells);
+      const rangeTexture = createCellRangeTexture(context, cells, ranges);
+      entry = { texture, uploaded: new Uint8Array(meta.tilesX * meta.tilesY), ranges, rangeTexture };
+      const texels = meta.longitude.count * meta.latitude.count * depth;
+      this.cache.set(key, entry, texels * format.bytesPerSample + ranges.byteLength);
     }
     let complete = true;
+    let rangesChanged = false;
     for (let i = 0; i < entry.uploaded.length; i++) {
       if (needed[i] === 0 || entry.uploaded[i] === 1) continue;
       const tile = this.tiles.request(variable, timeIndex, level, i);
@@ -68,8 +91,12 @@ export class TextureStore {
       }
       tilePlacementInto(manifest, level, i % meta.tilesX, Math.floor(i / meta.tilesX), this.placement);
       uploadTile(entry.texture, format, tile, this.placement);
+      const size = [entry.texture.width, entry.texture.height, entry.texture.depth];
+      addTileToRanges(entry.ranges, size, tile, this.placement, format.bytesPerSample === 2 ? HALF_FLOAT_SLACK : 0);
       entry.uploaded[i] = 1;
+      rangesChanged = true;
     }
+    if (rangesChanged) uploadCellRanges(entry.rangeTexture, entry.ranges);
     return complete ? entry : undefined;
   }
 

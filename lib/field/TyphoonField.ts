@@ -418,6 +418,10 @@ export class TyphoonField {
     const result = shown.result ?? ({} as VolumeTextures);
     result.texture0 = entry0.texture;
     result.texture1 = entry1.texture;
+    result.ranges0 = entry0.ranges;
+    result.ranges1 = entry1.ranges;
+    result.rangeTexture0 = entry0.rangeTexture;
+    result.rangeTexture1 = entry1.rangeTexture;
     result.timeIndex0 = index0;
     result.timeIndex1 = index1;
     result.level = level;

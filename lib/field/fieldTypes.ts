@@ -80,6 +80,14 @@ export interface VolumeTextures {
   texture0: Texture3D;
   /** Later step (the same texture as texture0 at the ends of the time range). */
   texture1: Texture3D;
+  /**
+   * Each step's cell ranges (lib/field/cellRanges.ts: (min, max) per cell of CELL_TEXELS texels, widened by the
+   * one-texel border a trilinear read reaches), on the CPU and as RG32F textures, for empty-space skipping.
+   */
+  ranges0: Float32Array;
+  ranges1: Float32Array;
+  rangeTexture0: Texture3D;
+  rangeTexture1: Texture3D;
   /** In [0, 1]. */
   weight: number;
   timeIndex0: number;

@@ -108,3 +108,41 @@ export function uploadTile(
     zOffset: 0,
   });
 }
+
+/**
+ * The cell ranges of a level texture on the GPU: one RG32F texel (min, max) a cell, read with texelFetch.
+ * Performance: uploads 8 bytes a cell.
+ */
+export function createCellRangeTexture(
+  context: Context,
+  cells: readonly [number, number, number],
+  ranges: Float32Array,
+): Texture3D {
+  return new Texture3D({
+    context,
+    width: cells[0],
+    height: cells[1],
+    depth: cells[2],
+    pixelFormat: PixelFormat.RG,
+    pixelDatatype: PixelDatatype.FLOAT,
+    sampler: new Sampler({
+      wrapS: TextureWrap.CLAMP_TO_EDGE,
+      wrapT: TextureWrap.CLAMP_TO_EDGE,
+      wrapR: TextureWrap.CLAMP_TO_EDGE,
+      minificationFilter: TextureMinificationFilter.NEAREST,
+      magnificationFilter: TextureMagnificationFilter.NEAREST,
+    }),
+    flipY: false,
+    source: { width: cells[0], height: cells[1], depth: cells[2], arrayBufferView: ranges },
+  });
+}
+
+/** Uploads a level's cell ranges again (after tiles widened them). Performance: 8 bytes a cell. */
+export function uploadCellRanges(texture: Texture3D, ranges: Float32Array): void {
+  texture.copyFrom({
+    source: { width: texture.width, height: texture.height, depth: texture.depth, arrayBufferView: ranges },
+    xOffset: 0,
+    yOffset: 0,
+    zOffset: 0,
+  });
+}

@@ -11,12 +11,13 @@ import {
   type OrientedBoundingBox,
 } from "cesium";
 import { assertCapabilities } from "../cesium/capabilities";
+import { encodeHalfFloats } from "../data/halfFloat";
 import { isContextLost } from "../cesium/gl";
 import type { FrameState } from "../cesium/types";
 import { TyphoonField } from "../field/TyphoonField";
 import { checkOptionIn, resolveIn } from "../options/optionTable";
 import { drawVolumeLegend, type VolumeLegendOptions } from "./legend";
-import { buildTransferFunction } from "./transferFunction";
+import { buildOpaqueAhead, buildTransferFunction, mayHaveEmptyCells } from "./transferFunction";
 import { mapRayGeometry } from "./mapGeometry";
 import { MapBounds, updateBoundingSphere } from "./volumeBounds";
 import {
@@ -46,6 +47,7 @@ const scratchKey: RaymarchShaderKey = {
   logDepth: false,
   fusion: "off",
   stormMotion: false,
+  emptySpace: false,
 };
 
 /**
@@ -71,6 +73,10 @@ export class TyphoonVolumePrimitive {
   private readonly explicitFusion: ParticleVolumeFusion | undefined;
   private fusionGroup: ParticleVolumeFusion | undefined;
   private readonly table = new Uint16Array(TRANSFER_FUNCTION_SIZE * 4);
+  /** For each table texel, the first with opacity at or after it (empty-space skipping). */
+  private readonly opaqueAhead = new Uint16Array(TRANSFER_FUNCTION_SIZE);
+  /** The same as half floats, as the GPU reads it. */
+  private readonly opaqueAheadHalves = new Uint16Array(TRANSFER_FUNCTION_SIZE);
   private tableDirty = true;
   /** False while the table texture holds an older table than `table` (uploaded on the next drawn frame). */
   private tableUploaded = false;
@@ -210,6 +216,13 @@ export class TyphoonVolumePrimitive {
   }
   set jitter(value: boolean) {
     this.setOption("jitter", value);
+  }
+  /** Pass over samples in cells the transfer function draws nothing of; see {@link VOLUME_OPTIONS}. */
+  get emptySpaceSkipping(): boolean {
+    return this.opts.emptySpaceSkipping;
+  }
+  set emptySpaceSkipping(value: boolean) {
+    this.setOption("emptySpaceSkipping", value);
   }
   /** Factor on data heights before scene.verticalExaggeration, [0.001, 10 000] (shared with the particles). */
   get heightExaggeration(): number {
@@ -390,12 +403,14 @@ export class TyphoonVolumePrimitive {
     if (frameState.cullingVolume.computeVisibility(bounds) === Intersect.OUTSIDE) return;
     if (this.tableDirty) this.rebuildTable();
     if (!this.tableUploaded) {
-      this.renderer.setTable(frameState.context, this.table);
+      this.renderer.setTable(frameState.context, this.table, this.opaqueAheadHalves);
       this.tableUploaded = true;
     }
     const u = this.uniforms;
     u.volume0 = textures.texture0;
     u.volume1 = textures.texture1;
+    u.cellRanges0 = textures.rangeTexture0;
+    u.cellRanges1 = textures.rangeTexture1;
     u.timeWeight = textures.weight;
     u.setLayout(this.layout);
     u.setStormMotion(textures.motion, textures.bounds);
@@ -405,6 +420,11 @@ export class TyphoonVolumePrimitive {
       opts.interpolation === "trilinear" && !textures.linear ? "trilinear-manual" : opts.interpolation;
     scratchKey.silhouette = opts.silhouette.enabled;
     scratchKey.stormMotion = textures.motion.active;
+    const meta = this.field.variables[opts.variable];
+    scratchKey.emptySpace =
+      opts.emptySpaceSkipping &&
+      scratchKey.interpolation !== "hybrid" &&
+      mayHaveEmptyCells(this.opaqueAhead, meta.min, meta.max, opts.valueRange);
     scratchKey.logDepth = frameState.useLogDepth;
     const fusion = opts.fusion ? this.joinFusion(frameState) : undefined;
     scratchKey.fusion = fusion === undefined ? "off" : opts.edges.enabled ? "fused-edges" : "fused";
@@ -442,6 +462,8 @@ export class TyphoonVolumePrimitive {
 
   private rebuildTable(): void {
     buildTransferFunction(this.opts.colorStops, this.opts.opacityStops, this.table);
+    buildOpaqueAhead(this.table, this.opaqueAhead);
+    encodeHalfFloats(this.opaqueAhead, this.opaqueAheadHalves);
     this.tableDirty = false;
     this.tableUploaded = false;
   }

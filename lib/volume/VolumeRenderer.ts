@@ -52,6 +52,7 @@ const OVERWRITE_STATE = Object.freeze({ depthTest: { enabled: false }, depthMask
 /** The volume's GPU resources and commands (see the file comment for the pass order). */
 export class VolumeRenderer {
   private table: ReturnType<typeof createTableTexture> | undefined;
+  private opaqueAhead: ReturnType<typeof createTableTexture> | undefined;
   private readonly raymarchPrograms = raymarchPrograms();
   private readonly edgesPrograms = edgesPrograms();
   private readonly edgesKey: EdgesShaderKey = { logDepth: false, fused: false };
@@ -75,11 +76,18 @@ export class VolumeRenderer {
     uniforms.fused = this.fused;
   }
 
-  /** Uploads a new transfer-function table (RGBA half floats). Creates the texture on first use. */
-  setTable(context: Context, bytes: Uint16Array): void {
-    if (this.table === undefined) this.table = createTableTexture(context, bytes);
-    else this.table.copyFrom({ source: { width: TRANSFER_FUNCTION_SIZE, height: 1, arrayBufferView: bytes } });
+  /**
+   * Uploads a new transfer-function table (RGBA half floats) and its opaque-ahead index (half floats of texel
+   * indices, exact up to 2048). Creates the textures on first use.
+   */
+  setTable(context: Context, table: Uint16Array, opaqueAhead: Uint16Array): void {
+    if (this.table === undefined) this.table = createTableTexture(context, table, PixelFormat.RGBA);
+    else this.table.copyFrom({ source: { width: TRANSFER_FUNCTION_SIZE, height: 1, arrayBufferView: table } });
+    if (this.opaqueAhead === undefined) this.opaqueAhead = createTableTexture(context, opaqueAhead, PixelFormat.RED);
+    else
+      this.opaqueAhead.copyFrom({ source: { width: TRANSFER_FUNCTION_SIZE, height: 1, arrayBufferView: opaqueAhead } });
     this.uniforms.table = this.table;
+    this.uniforms.opaqueAhead = this.opaqueAhead;
   }
 
   /**
@@ -137,7 +145,7 @@ export class VolumeRenderer {
   /** Counts what is alive (the transfer-function texture, the target's texture and framebuffer, programs). */
   counts(): VolumeResourceCounts {
     return {
-      textures: (this.table ? 1 : 0) + (this.target?.numberOfColorAttachments ?? 0),
+      textures: (this.table ? 1 : 0) + (this.opaqueAhead ? 1 : 0) + (this.target?.numberOfColorAttachments ?? 0),
       framebuffers: this.target ? 1 : 0,
       programs: (this.raymarchPrograms.built ? 1 : 0) + (this.edgesPrograms.built ? 1 : 0),
       renderStates: (this.blendState ? 1 : 0) + (this.overwriteState ? 1 : 0),
@@ -150,6 +158,8 @@ export class VolumeRenderer {
     this.raymarchPrograms.destroy();
     this.table = this.table?.destroy();
     this.uniforms.table = undefined;
+    this.opaqueAhead = this.opaqueAhead?.destroy();
+    this.uniforms.opaqueAhead = undefined;
     if (this.blendState !== undefined) releaseRenderState(this.blendState);
     if (this.overwriteState !== undefined) releaseRenderState(this.overwriteState);
     this.blendState = undefined;
@@ -200,13 +210,13 @@ function createCommand(owner: unknown, uniformMap: Record<string, () => unknown>
   });
 }
 
-// RGBA16F: filterable in every WebGL2 context (no extension), and it holds opacities far below 1/255.
-function createTableTexture(context: Context, bytes: Uint16Array) {
+// Half floats: filterable in every WebGL2 context (no extension); the table holds opacities far below 1/255.
+function createTableTexture(context: Context, bytes: Uint16Array, pixelFormat: number) {
   return new Texture({
     context,
     width: TRANSFER_FUNCTION_SIZE,
     height: 1,
-    pixelFormat: PixelFormat.RGBA,
+    pixelFormat,
     pixelDatatype: PixelDatatype.HALF_FLOAT,
     flipY: false,
     sampler: clampedSampler(true),

@@ -11,8 +11,9 @@ import {
   type Ray,
   type ShellBox,
 } from "./shellGeometry";
-import { sampleNearest, sampleTrilinear, type VolumeValues } from "./cpuSampling";
-import { lookupTransferFunction } from "./transferFunction";
+import { sampleNearest, sampleTrilinear, stepPositionsInto, type VolumeValues } from "./cpuSampling";
+import { lookupTransferFunction, rangeMayBeOpaque } from "./transferFunction";
+import { CELL_TEXELS, cellGridSize } from "../field/cellRanges";
 import { textureCoordinates, type VolumeLayout } from "./volumeLayout";
 import type { InterpolationMode } from "./volumeTypes";
 
@@ -31,6 +32,19 @@ export interface MarchSettings {
   opacityLengthM: number;
   /** Offset of the first sample in steps, [0, 1); 0.5 samples segment midpoints (no jitter). */
   sampleOffset: number;
+  /** Empty-space skipping, as the shader does it (not in hybrid mode); absent: every sample is taken. */
+  emptySpace?: EmptySpace;
+}
+
+/**
+ * What empty-space skipping reads: each step's cell ranges (lib/field/cellRanges.ts) and the table's
+ * opaque-ahead index (`buildOpaqueAhead`), and the volume whose storm motion says where each step is read.
+ */
+export interface EmptySpace {
+  readonly ranges0: Float32Array;
+  readonly ranges1: Float32Array;
+  readonly opaqueAhead: Uint16Array;
+  readonly volume: VolumeValues;
 }
 
 /**
@@ -61,6 +75,39 @@ const scratchGeodetic: Geodetic = { longitude: 0, latitude: 0, heightM: 0 };
 const scratchUvw = new Float64Array(3);
 const scratchUvwB = new Float64Array(3);
 const scratchRgba = new Float64Array(4);
+const scratchPositions = new Float64Array(4);
+const here0 = new Float64Array(3);
+const here1 = new Float64Array(3);
+const last0 = new Float64Array(3);
+const last1 = new Float64Array(3);
+const speed0 = new Float64Array(3);
+const speed1 = new Float64Array(3);
+const scratchCells: [number, number, number] = [0, 0, 0];
+
+/**
+ * Samples of a straight texel-space path from `texel` moving `velocity` texels a sample that stay in the cell holding
+ * `texel` (the distance to the cell's exit face along the path over the speed, on the axis that leaves first).
+ */
+export function samplesInCell(texel: ArrayLike<number>, velocity: ArrayLike<number>): number {
+  let samples = Infinity;
+  for (let axis = 0; axis < 3; axis++) {
+    const v = velocity[axis];
+    if (v === 0) continue;
+    const size = CELL_TEXELS[axis];
+    const low = Math.floor(texel[axis] / size) * size;
+    const distance = v > 0 ? low + size - texel[axis] : texel[axis] - low;
+    samples = Math.min(samples, distance / Math.abs(v));
+  }
+  return samples;
+}
+
+/** The cell index holding a texel-space point, clamped to the grid. */
+function cellIndex(x: number, y: number, z: number, cells: readonly number[]): number {
+  const cx = Math.min(cells[0] - 1, Math.max(0, Math.floor(x / CELL_TEXELS[0])));
+  const cy = Math.min(cells[1] - 1, Math.max(0, Math.floor(y / CELL_TEXELS[1])));
+  const cz = Math.min(cells[2] - 1, Math.max(0, Math.floor(z / CELL_TEXELS[2])));
+  return cx + cells[0] * (cy + cells[1] * cz);
+}
 
 /** The first positive root of the ellipsoid (height 0): where the globe stops the ray, as the GPU's globe depth does. */
 export function globeDistance(ray: Ray): number {
@@ -152,8 +199,53 @@ export function marchRay(
   let anchorT1 = 0;
   let anchorV1 = 0;
   let taken = 0;
+  const skip = settings.interpolation === "hybrid" ? undefined : settings.emptySpace;
+  const cells = cellGridSize(layout.size, scratchCells);
+  const [nx, ny, nz] = layout.size;
+  let cell0 = -1;
+  let cell1 = -1;
+  let empty = false;
+  let previous = -1;
   for (let i = 0; i < count; i++) {
     const t = tEnter + (i + settings.sampleOffset) * dt;
+    if (skip !== undefined) {
+      // Empty-space skipping: a sample whose cells (where it reads each step) hold no value with opacity adds
+      // nothing; the samples after it that stay in those cells, judged by the texel-space speed since the last
+      // sample checked, less one for the path's curvature, are passed over unread.
+      const uvw = uvwAt(geometry, layout, ray, t, scratchUvw);
+      const p = stepPositionsInto(skip.volume, uvw[0], uvw[1], scratchPositions);
+      here0[0] = p[0] * nx;
+      here0[1] = p[1] * ny;
+      here1[0] = p[2] * nx;
+      here1[1] = p[3] * ny;
+      here0[2] = here1[2] = uvw[2] * nz;
+      const c0 = cellIndex(here0[0], here0[1], here0[2], cells);
+      const c1 = cellIndex(here1[0], here1[1], here1[2], cells);
+      if (c0 !== cell0 || c1 !== cell1) {
+        cell0 = c0;
+        cell1 = c1;
+        const low = Math.min(skip.ranges0[2 * c0], skip.ranges1[2 * c1]);
+        const high = Math.max(skip.ranges0[2 * c0 + 1], skip.ranges1[2 * c1 + 1]);
+        empty = !rangeMayBeOpaque(skip.opaqueAhead, low, high, settings.valueRange);
+      }
+      let ahead = 0;
+      if (empty && previous >= 0) {
+        const gap = i - previous;
+        for (let axis = 0; axis < 3; axis++) {
+          speed0[axis] = (here0[axis] - last0[axis]) / gap;
+          speed1[axis] = (here1[axis] - last1[axis]) / gap;
+        }
+        const inCell = Math.min(samplesInCell(here0, speed0), samplesInCell(here1, speed1));
+        ahead = Math.floor(Math.min(inCell, count)) - 1;
+      }
+      last0.set(here0);
+      last1.set(here1);
+      previous = i;
+      if (empty) {
+        if (ahead >= 1) i += ahead;
+        continue;
+      }
+    }
     let value: number;
     if (settings.interpolation !== "hybrid") {
       value = valueAt(geometry, source, layout, ray, t, nearest);

@@ -21,15 +21,19 @@ export interface VolumeValues {
 
 const scratchPositions = new Float64Array(4);
 
-/** Where (u, v) reads each step, into scratchPositions. */
-function stepPositions(volume: VolumeValues, u: number, v: number): Float64Array {
+/** Where (u, v) reads the earlier step (u0, v0) and the later (u1, v1), into `result` as [u0, v0, u1, v1]. */
+export function stepPositionsInto(volume: VolumeValues, u: number, v: number, result: Float64Array): Float64Array {
   if (volume.motion === undefined) {
-    scratchPositions[0] = scratchPositions[2] = u;
-    scratchPositions[1] = scratchPositions[3] = v;
+    result[0] = result[2] = u;
+    result[1] = result[3] = v;
   } else {
-    motionPositionsInto(volume.motion, u, v, volume.weight, scratchPositions);
+    motionPositionsInto(volume.motion, u, v, volume.weight, result);
   }
-  return scratchPositions;
+  return result;
+}
+
+function stepPositions(volume: VolumeValues, u: number, v: number): Float64Array {
+  return stepPositionsInto(volume, u, v, scratchPositions);
 }
 
 function clampIndex(i: number, n: number): number {

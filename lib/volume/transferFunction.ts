@@ -109,3 +109,54 @@ export function lookupTransferFunction(table: Uint16Array, x: number, result: Fl
     result[c] = a + (fromHalfBits(table[4 * i + 4 + c]) - a) * f;
   }
 }
+
+/**
+ * For empty-space skipping: `result[i]` is the first texel j ≥ i of `table` whose opacity is not zero, or
+ * TRANSFER_FUNCTION_SIZE when there is none. A value range whose table span [⌊lo⌋, ⌈hi⌉] holds no such texel draws
+ * nothing under the linear filter. Performance: O(TRANSFER_FUNCTION_SIZE).
+ */
+export function buildOpaqueAhead(table: Uint16Array, result: Uint16Array): Uint16Array {
+  let next = TRANSFER_FUNCTION_SIZE;
+  for (let i = TRANSFER_FUNCTION_SIZE - 1; i >= 0; i--) {
+    if (fromHalfBits(table[4 * i + 3]) > 0) next = i;
+    result[i] = next;
+  }
+  return result;
+}
+
+/**
+ * Whether any value in [low, high] can have opacity: false for an empty range (low > high: no value) and for one the
+ * table maps to zero opacity throughout; values outside `valueRange` are clamped onto it, as the shader clamps them.
+ */
+export function rangeMayBeOpaque(
+  opaqueAhead: Uint16Array,
+  low: number,
+  high: number,
+  valueRange: readonly [number, number],
+): boolean {
+  if (!(low <= high)) return false;
+  const last = TRANSFER_FUNCTION_SIZE - 1;
+  const span = valueRange[1] - valueRange[0];
+  const from = Math.floor(Math.min(1, Math.max(0, (low - valueRange[0]) / span)) * last);
+  const to = Math.ceil(Math.min(1, Math.max(0, (high - valueRange[0]) / span)) * last);
+  return opaqueAhead[from] <= to;
+}
+
+/**
+ * Whether a cell whose values lie in [low, high] (the variable's whole range) can draw nothing: whether two
+ * neighbouring texels of the table over that range both have no opacity (a cell's table span holds at least two
+ * texels). False turns empty-space skipping off for the frame: no cell could be skipped, and the check would cost.
+ */
+export function mayHaveEmptyCells(
+  opaqueAhead: Uint16Array,
+  low: number,
+  high: number,
+  valueRange: readonly [number, number],
+): boolean {
+  const last = TRANSFER_FUNCTION_SIZE - 1;
+  const span = valueRange[1] - valueRange[0];
+  const from = Math.floor(Math.min(1, Math.max(0, (low - valueRange[0]) / span)) * last);
+  const to = Math.ceil(Math.min(1, Math.max(0, (high - valueRange[0]) / span)) * last);
+  for (let t = from; t < to; t++) if (opaqueAhead[t] > t + 1) return true;
+  return false;
+}

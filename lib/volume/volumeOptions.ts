@@ -162,6 +162,11 @@ export const VOLUME_OPTIONS: OptionTable<VolumeOptionValues, VolumeOptionContext
   earlyTerminationAlpha: numberOption(0.98, 0, 1, "(]"),
   /** Offset each pixel's first sample by a per-pixel hash of up to one step, trading banding for noise. */
   jitter: booleanOption(false),
+  /**
+   * Pass over the samples of cells whose values the transfer function maps to zero opacity (not in "hybrid" mode):
+   * the same image, fewer samples where calm air is clear (docs/volume.md, "Empty-space skipping").
+   */
+  emptySpaceSkipping: booleanOption(true),
   /** Data heights are multiplied by this before drawing (the paper exaggerates); then by scene.verticalExaggeration. */
   heightExaggeration: HEIGHT_EXAGGERATION_OPTION,
   /** Colour ramp, red high through blue low as in the paper, positions in [0, 1] of `valueRange`. Re-uploads 2 KiB. */

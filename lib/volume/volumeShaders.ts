@@ -8,6 +8,7 @@ import shellChunk from "../../glsl/common/shell.chunk.glsl";
 import stormMotionChunk from "../../glsl/common/stormMotion.chunk.glsl";
 import fusionChunk from "../../glsl/fusion/fusion.chunk.glsl";
 import edgesFragment from "../../glsl/volume/edges.frag.glsl";
+import emptySpaceChunk from "../../glsl/volume/emptySpace.chunk.glsl";
 import raymarchFragment from "../../glsl/volume/raymarch.frag.glsl";
 import samplingChunk from "../../glsl/volume/sampling.chunk.glsl";
 import { ShaderProgram, ShaderSource } from "../cesium/renderer";
@@ -15,6 +16,7 @@ import type { Context } from "../cesium/types";
 import { ellipsoidDefines } from "../shaders/ellipsoid";
 import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
 import { ProgramCache } from "../shaders/shaderKey";
+import { CELL_TEXELS } from "../field/cellRanges";
 import { HEIGHT_TABLE_SIZE, INTERPOLATION_CODES, TRANSFER_FUNCTION_SIZE, type InterpolationMode } from "./volumeTypes";
 
 /** What changes the ray-march shader's text. */
@@ -30,6 +32,8 @@ export interface RaymarchShaderKey {
   fusion: "off" | "fused" | "fused-edges";
   /** The pair blends along the storm's track ("motion" blending with a track): each step read at a shifted point. */
   stormMotion: boolean;
+  /** Empty-space skipping (not in "hybrid" mode, whose anchors carry on from sample to sample). */
+  emptySpace: boolean;
 }
 
 /** What changes the edge pass's shader text. */
@@ -59,6 +63,8 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
   if (key.fusion !== "off") defines.push("FUSION");
   if (key.fusion === "fused-edges") defines.push("FUSION_EDGES");
   if (key.stormMotion) defines.push("STORM_MOTION");
+  if (key.emptySpace)
+    defines.push("EMPTY_SPACE", `CELL_TEXELS vec3(${CELL_TEXELS.map((n) => n.toFixed(1)).join(", ")})`);
   // Read log depth from the globe depth texture without Cesium deriving a log-depth-writing shader (as voxels do).
   if (key.logDepth) defines.push("LOG_DEPTH_READ_ONLY");
   return defines;
@@ -68,7 +74,8 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
 function raymarchSources(key: RaymarchShaderKey): string[] {
   const fusion = key.fusion === "off" ? [] : [depthPackingChunk, fusionChunk];
   const motion = key.stormMotion ? [stormMotionChunk] : [];
-  return [shellChunk, ...motion, samplingChunk, ...fusion, raymarchFragment];
+  const emptySpace = key.emptySpace ? [emptySpaceChunk] : [];
+  return [shellChunk, ...motion, samplingChunk, ...emptySpace, ...fusion, raymarchFragment];
 }
 
 /**

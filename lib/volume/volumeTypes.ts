@@ -76,6 +76,7 @@ export interface TyphoonVolumeOptions {
   readonly maximumSamples?: number;
   readonly earlyTerminationAlpha?: number;
   readonly jitter?: boolean;
+  readonly emptySpaceSkipping?: boolean;
   readonly heightExaggeration?: number;
   readonly colorStops?: readonly ColorStop[];
   readonly opacityStops?: readonly OpacityStop[];
@@ -106,6 +107,7 @@ export interface VolumeOptionValues {
   maximumSamples: number;
   earlyTerminationAlpha: number;
   jitter: boolean;
+  emptySpaceSkipping: boolean;
   heightExaggeration: number;
   colorStops: readonly ColorStop[];
   opacityStops: readonly OpacityStop[];

@@ -19,6 +19,10 @@ import { stormMotionUniformsInto, type StormMotionUniforms } from "../shaders/st
 export class VolumeUniforms {
   volume0: Texture3D | undefined;
   volume1: Texture3D | undefined;
+  /** Each step's cell ranges and the table's opaque-ahead index, for empty-space skipping. */
+  cellRanges0: Texture3D | undefined;
+  cellRanges1: Texture3D | undefined;
+  opaqueAhead: Texture | undefined;
   table: Texture | undefined;
   image: Texture | undefined;
   timeWeight = 0;
@@ -76,6 +80,9 @@ export class VolumeUniforms {
     u_stormMotionRadiiKm: () => this.stormMotion.radiiKm,
     u_volumeSize: () => this.volumeSize,
     u_table: () => this.table,
+    u_cellRanges0: () => this.cellRanges0,
+    u_cellRanges1: () => this.cellRanges1,
+    u_opaqueAhead: () => this.opaqueAhead,
     u_valueRange: () => this.valueRange,
     u_box: () => this.box,
     u_boxHeights: () => this.boxHeights,

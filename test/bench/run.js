@@ -15,6 +15,7 @@ const BENCHES = [
   ["precision/run.js"],
   ["temporal/run.js"],
   ["scale/run.js"],
+  ["empty-space/run.js"],
   ["baseline-volume/run.js", ...quick],
   ["baseline-particles/run.js", ...quick],
   ["scene-modes/run.js", ...quick],

@@ -5,7 +5,7 @@
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas, sceneModeOptions, waitForVolume } from "/test/support/page/viewer.js";
-import { layoutOf, pixelRays } from "/test/support/page/cpu-twin.js";
+import { layoutOf, marchSettingsOf, pixelRays } from "/test/support/page/cpu-twin.js";
 
 /** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
 function compare(gpu, cpu) {
@@ -80,17 +80,7 @@ export async function runReference(spec) {
     const frameMs = performance.now() - start;
     const gpu = readCanvas(viewer);
     images[mode] = gpu;
-    const settings = {
-      interpolation: mode,
-      hybridSpacing: volume.hybridSpacing,
-      stepVoxels: volume.stepVoxels,
-      maximumSamples: volume.maximumSamples,
-      earlyTerminationAlpha: volume.earlyTerminationAlpha,
-      valueRange: volume.valueRange,
-      table: volume.transferFunctionTable,
-      opacityLengthM: volume.opacityLengthM,
-      sampleOffset: 0.5,
-    };
+    const settings = marchSettingsOf(volume, { interpolation: mode });
     const cpu = CesiumTyphoon.renderReferenceImage(
       spec.width,
       spec.height,

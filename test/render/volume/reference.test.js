@@ -106,6 +106,23 @@ describe.each([
     { east: -178 },
     { sceneMode: "columbus" },
   ],
+  // Calm air clear: below 10 m/s the table has no opacity, so empty-space skipping passes over most of the box
+  // (the GPU skips, the CPU twin marches every sample: skipping must change nothing).
+  [
+    "oblique view, calm air clear (empty-space skipping)",
+    "sample",
+    { longitude: 114, latitude: 15, height: 1.0e6, heading: 0, pitch: -40 },
+    {
+      opacityStops: [
+        { position: 0, opacity: 0 },
+        { position: 0.25, opacity: 0 },
+        { position: 1, opacity: 0.4 },
+      ],
+    },
+    undefined,
+    // Clear air covers most of the view: a twentieth of the pixels reach 0.02 of opacity.
+    { coveredAtLeast: 0.05 },
+  ],
   // At 50–70° N a map metre is 0.64–0.34 metres on the ground, east and (Web Mercator) north: each step's opacity is
   // taken back to metres with the projection's local scale, as the twin does.
   [
@@ -116,7 +133,7 @@ describe.each([
     { north: 58 },
     { sceneMode: "columbus", mapProjection: "web-mercator" },
   ],
-])("GPU matches the CPU reference: %s", (name, tiles, camera, extra, controlClip, mode) => {
+])("GPU matches the CPU reference: %s", (name, tiles, camera, extra, controlClip, setting) => {
   let result;
   beforeAll(async () => {
     result = await run({
@@ -128,7 +145,7 @@ describe.each([
       modes: MODES,
       volume: { ...VOLUME, ...extra },
       controlClip,
-      ...mode,
+      ...setting,
     });
   });
 
@@ -149,9 +166,9 @@ describe.each([
     const r = result.results[mode];
     console.log(
       `${name}, ${mode}: mean ${r.mean.toFixed(2)}, worst ${r.max.toFixed(1)}, past 8 ${(100 * r.over8Ratio).toFixed(2)} %; ` +
-        `control mean ${r.control.mean.toFixed(2)}`,
+        `control mean ${r.control.mean.toFixed(2)}, covered ${(100 * r.coveredRatio).toFixed(1)} %`,
     );
-    expect(r.coveredRatio).toBeGreaterThan(0.15);
+    expect(r.coveredRatio).toBeGreaterThan(setting?.coveredAtLeast ?? 0.15);
     expect(r.mean).toBeLessThanOrEqual(TOLERANCE[mode].mean);
     expect(r.over8Ratio).toBeLessThanOrEqual(TOLERANCE[mode].over8Ratio);
     expect(r.max).toBeLessThanOrEqual(TOLERANCE[mode].max);

@@ -23,6 +23,22 @@ export function layoutOf(viewer, field, volume, textures, clip = volume.clip) {
   return layout;
 }
 
+/** The MarchSettings (cpuRayCaster.ts) of `volume`'s options as they are now, segment midpoints, with `overrides`. */
+export function marchSettingsOf(volume, overrides = {}) {
+  return {
+    interpolation: volume.interpolation,
+    hybridSpacing: volume.hybridSpacing,
+    stepVoxels: volume.stepVoxels,
+    maximumSamples: volume.maximumSamples,
+    earlyTerminationAlpha: volume.earlyTerminationAlpha,
+    valueRange: volume.valueRange,
+    table: volume.transferFunctionTable,
+    opacityLengthM: volume.opacityLengthM,
+    sampleOffset: 0.5,
+    ...overrides,
+  };
+}
+
 /** A RayAt (cpuRayCaster.ts) for the camera: the ray through the centre of pixel (x, y), y from the top. */
 export function pixelRays(camera) {
   const pickRay = new Cesium.Ray();

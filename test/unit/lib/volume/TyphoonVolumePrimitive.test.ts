@@ -204,6 +204,7 @@ describe("shader key", () => {
       logDepth: false,
       fusion: "off" as const,
       stormMotion: false,
+      emptySpace: false,
     };
     const defines = raymarchDefines(base);
     expect(defines).toContain("INTERPOLATION INTERPOLATION_HYBRID");
@@ -228,5 +229,10 @@ describe("shader key", () => {
     expect(sameKey(base, { ...base, stormMotion: true })).toBe(false);
     expect(raymarchDefines(base)).not.toContain("STORM_MOTION");
     expect(raymarchDefines({ ...base, stormMotion: true })).toContain("STORM_MOTION");
+    expect(sameKey(base, { ...base, emptySpace: true })).toBe(false);
+    expect(raymarchDefines(base)).not.toContain("EMPTY_SPACE");
+    expect(raymarchDefines({ ...base, emptySpace: true })).toEqual(
+      expect.arrayContaining(["EMPTY_SPACE", "CELL_TEXELS vec3(8.0, 8.0, 4.0)"]),
+    );
   });
 });

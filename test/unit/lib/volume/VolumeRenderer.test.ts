@@ -35,6 +35,7 @@ test("destroy() releases both cached render states: the cache holds none of them
       logDepth: false,
       fusion: "off" as const,
       stormMotion: false,
+      emptySpace: false,
     };
     const state = frameState();
     renderer.queue(state, key, false, undefined, new BoundingSphere());

@@ -1,0 +1,49 @@
+// Empty-space skipping (docs/volume.md, "Empty-space skipping"): each level texture has a coarse grid of cells of
+// CELL_TEXELS texels holding the least and greatest value a trilinear read inside the cell can return
+// (lib/field/cellRanges.ts), and the transfer function an index of the first texel with opacity at or after each
+// texel. A sample whose cells (where it reads each time step) hold no value with opacity adds nothing; the ray march
+// passes over the samples after it that stay in those cells. The CPU twin is lib/volume/cpuRayCaster.ts.
+//
+// Expects, defined before it: CELL_TEXELS (a vec3) and TRANSFER_FUNCTION_SIZE (lib/volume/volumeShaders.ts).
+
+// Each step's cell ranges: RG32F, (min, max) a cell; an empty cell holds (+inf, -inf).
+uniform highp sampler3D u_cellRanges0;
+uniform highp sampler3D u_cellRanges1;
+// The first table texel with opacity at or after each texel (TRANSFER_FUNCTION_SIZE where none), R16F.
+uniform highp sampler2D u_opaqueAhead;
+
+// The cell holding a texel-space point, clamped to the grid of `cells` cells.
+ivec3 cellOf(vec3 texel, ivec3 cells) {
+    return clamp(ivec3(floor(texel / CELL_TEXELS)), ivec3(0), cells - 1);
+}
+
+// Whether any value in range (min, max) can have opacity under the table, values clamped onto the table's value
+// range (minimum, 1 / (maximum - minimum)).
+bool rangeMayBeOpaque(vec2 range, vec2 valueRange) {
+    if (!(range.x <= range.y)) return false;
+    float last = float(TRANSFER_FUNCTION_SIZE - 1);
+    float from = floor(clamp((range.x - valueRange.x) * valueRange.y, 0.0, 1.0) * last);
+    float to = ceil(clamp((range.y - valueRange.x) * valueRange.y, 0.0, 1.0) * last);
+    return texelFetch(u_opaqueAhead, ivec2(int(from), 0), 0).r <= to;
+}
+
+// Whether a sample reading the earlier step in cell0 and the later in cell1 may have opacity: a blend of the two
+// reads lies between their least and greatest values.
+bool cellsMayBeOpaque(ivec3 cell0, ivec3 cell1, vec2 valueRange) {
+    vec2 range0 = texelFetch(u_cellRanges0, cell0, 0).rg;
+    vec2 range1 = texelFetch(u_cellRanges1, cell1, 0).rg;
+    return rangeMayBeOpaque(vec2(min(range0.x, range1.x), max(range0.y, range1.y)), valueRange);
+}
+
+// Samples of a path from `texel` moving `speed` texels a sample that stay in the cell holding `texel`.
+float samplesInCell(vec3 texel, vec3 speed) {
+    vec3 low = floor(texel / CELL_TEXELS) * CELL_TEXELS;
+    float samples = 1.0e30;
+    for (int axis = 0; axis < 3; axis++) {
+        float v = speed[axis];
+        if (v == 0.0) continue;
+        float distance = v > 0.0 ? low[axis] + CELL_TEXELS[axis] - texel[axis] : texel[axis] - low[axis];
+        samples = min(samples, distance / abs(v));
+    }
+    return samples;
+}

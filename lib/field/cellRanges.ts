@@ -1,0 +1,74 @@
+/**
+ * The range of values in each cell of a level texture, for empty-space skipping: a coarse grid of cells of
+ * CELL_TEXELS texels, each holding the least and greatest value a trilinear read inside it can return (the texels of
+ * the cell and the one-texel border around it, which filtering reaches). Missing texels (NaN) are left out; a cell
+ * with no value holds (+∞, −∞), an empty range. Filled as tiles arrive, on the CPU, as the tiles are uploaded.
+ */
+import type { TilePlacement } from "../data/tileGrid";
+
+/** Texels of a cell along x (west → east), y (south → north) and z (levels). */
+export const CELL_TEXELS: readonly [number, number, number] = [8, 8, 4];
+
+/** Cells of a level texture of `size` texels, into `result`. */
+export function cellGridSize(size: readonly number[], result: [number, number, number]): [number, number, number] {
+  for (let axis = 0; axis < 3; axis++) result[axis] = Math.ceil(size[axis] / CELL_TEXELS[axis]);
+  return result;
+}
+
+/** Interleaved (min, max) per cell, x fastest, empty ranges; see {@link addTileToRanges}. */
+export function createCellRanges(size: readonly number[]): Float32Array {
+  const cells = cellGridSize(size, [0, 0, 0]);
+  const ranges = new Float32Array(2 * cells[0] * cells[1] * cells[2]);
+  for (let i = 0; i < ranges.length; i += 2) {
+    ranges[i] = Infinity;
+    ranges[i + 1] = -Infinity;
+  }
+  return ranges;
+}
+
+/**
+ * Widens the cells that `tile` (placed at `placement` in a level texture of `size`) reaches: each texel counts in every
+ * cell whose one-texel border holds it. `slack` (relative) widens each value first, for the rounding of the GPU copy
+ * (2⁻¹¹ for R16F). Performance: O(tile texels), at most 8 cells a texel on cell borders, one elsewhere.
+ */
+export function addTileToRanges(
+  ranges: Float32Array,
+  size: readonly number[],
+  tile: Float32Array,
+  placement: TilePlacement,
+  slack: number,
+): void {
+  const [nx, ny, nz] = size;
+  const cells = cellGridSize(size, scratchCells);
+  const [mx, my, mz] = CELL_TEXELS;
+  const { width, height, depth, column0, row0 } = placement;
+  for (let k = 0; k < depth; k++) {
+    const cz0 = Math.floor(Math.max(k - 1, 0) / mz);
+    const cz1 = Math.floor(Math.min(k + 1, nz - 1) / mz);
+    for (let j = 0; j < height; j++) {
+      const y = row0 + j;
+      const cy0 = Math.floor(Math.max(y - 1, 0) / my);
+      const cy1 = Math.floor(Math.min(y + 1, ny - 1) / my);
+      for (let i = 0; i < width; i++) {
+        const value = tile[i + width * (j + height * k)];
+        if (Number.isNaN(value)) continue;
+        const low = value - Math.abs(value) * slack;
+        const high = value + Math.abs(value) * slack;
+        const x = column0 + i;
+        const cx0 = Math.floor(Math.max(x - 1, 0) / mx);
+        const cx1 = Math.floor(Math.min(x + 1, nx - 1) / mx);
+        for (let cz = cz0; cz <= cz1; cz++) {
+          for (let cy = cy0; cy <= cy1; cy++) {
+            for (let cx = cx0; cx <= cx1; cx++) {
+              const c = 2 * (cx + cells[0] * (cy + cells[1] * cz));
+              if (low < ranges[c]) ranges[c] = low;
+              if (high > ranges[c + 1]) ranges[c + 1] = high;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+const scratchCells: [number, number, number] = [0, 0, 0];
