@@ -34,6 +34,7 @@ export class TextureStore {
   private readonly cache: LruCache<number, LevelTexture>;
   private readonly placement: TilePlacement = { column0: 0, row0: 0, width: 0, height: 0, depth: 0 };
   private readonly cells: [number, number, number] = [0, 0, 0];
+  private readonly size: [number, number, number] = [0, 0, 0];
 
   constructor(
     private readonly tiles: TileStore,
@@ -91,7 +92,10 @@ export class TextureStore {
       }
       tilePlacementInto(manifest, level, i % meta.tilesX, Math.floor(i / meta.tilesX), this.placement);
       uploadTile(entry.texture, format, tile, this.placement);
-      const size = [entry.texture.width, entry.texture.height, entry.texture.depth];
+      const size = this.size;
+      size[0] = entry.texture.width;
+      size[1] = entry.texture.height;
+      size[2] = entry.texture.depth;
       addTileToRanges(entry.ranges, size, tile, this.placement, format.bytesPerSample === 2 ? HALF_FLOAT_SLACK : 0);
       entry.uploaded[i] = 1;
       rangesChanged = true;

@@ -80,6 +80,8 @@ export class TyphoonVolumePrimitive {
   private tableDirty = true;
   /** False while the table texture holds an older table than `table` (uploaded on the next drawn frame). */
   private tableUploaded = false;
+  /** Whether any cell of the variable can draw nothing under the table (mayHaveEmptyCells); stale when undefined. */
+  private emptyCellsPossible: boolean | undefined;
   /** The opacity length when none is given: one latitude cell of the finest level, metres. */
   private readonly defaultOpacityLengthM: number;
   private readonly layout = createLayout();
@@ -142,6 +144,7 @@ export class TyphoonVolumePrimitive {
     const checked = checkOptionIn(VOLUME_OPTIONS, VOLUME_WHO, name, value, this.optionContext, this.opts[name]);
     (this.opts as VolumeOptionValues)[name] = checked;
     if (name === "colorStops" || name === "opacityStops") this.tableDirty = true;
+    if (name === "opacityStops" || name === "valueRange") this.emptyCellsPossible = undefined;
     // Turning edges off frees their offscreen target now, not on the next drawn frame.
     if (name === "edges" && !this.opts.edges.enabled) this.renderer.releaseEdges();
   }
@@ -420,11 +423,11 @@ export class TyphoonVolumePrimitive {
       opts.interpolation === "trilinear" && !textures.linear ? "trilinear-manual" : opts.interpolation;
     scratchKey.silhouette = opts.silhouette.enabled;
     scratchKey.stormMotion = textures.motion.active;
-    const meta = this.field.variables[opts.variable];
-    scratchKey.emptySpace =
-      opts.emptySpaceSkipping &&
-      scratchKey.interpolation !== "hybrid" &&
-      mayHaveEmptyCells(this.opaqueAhead, meta.min, meta.max, opts.valueRange);
+    if (this.emptyCellsPossible === undefined) {
+      const meta = this.field.variables[opts.variable];
+      this.emptyCellsPossible = mayHaveEmptyCells(this.opaqueAhead, meta.min, meta.max, opts.valueRange);
+    }
+    scratchKey.emptySpace = opts.emptySpaceSkipping && scratchKey.interpolation !== "hybrid" && this.emptyCellsPossible;
     scratchKey.logDepth = frameState.useLogDepth;
     const fusion = opts.fusion ? this.joinFusion(frameState) : undefined;
     scratchKey.fusion = fusion === undefined ? "off" : opts.edges.enabled ? "fused-edges" : "fused";

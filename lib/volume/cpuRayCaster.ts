@@ -208,7 +208,9 @@ export function marchRay(
   let previous = -1;
   for (let i = 0; i < count; i++) {
     const t = tEnter + (i + settings.sampleOffset) * dt;
+    let checked = false;
     if (skip !== undefined) {
+      checked = true;
       // Empty-space skipping: a sample whose cells (where it reads each step) hold no value with opacity adds
       // nothing; the samples after it that stay in those cells, judged by the texel-space speed since the last
       // sample checked, less one for the path's curvature, are passed over unread.
@@ -247,7 +249,11 @@ export function marchRay(
       }
     }
     let value: number;
-    if (settings.interpolation !== "hybrid") {
+    if (checked) {
+      // The skip check left this sample's point in scratchGeodetic and its coordinates in scratchUvw.
+      const g = scratchGeodetic;
+      value = source.value(g.longitude, g.latitude, g.heightM, scratchUvw, nearest);
+    } else if (settings.interpolation !== "hybrid") {
       value = valueAt(geometry, source, layout, ray, t, nearest);
     } else {
       if (i % s === 0) {
