@@ -65,7 +65,8 @@ export type { VolumePickResult } from "./volume/volumePick";
 export { drawVolumeLegend, type VolumeLegendOptions } from "./volume/legend";
 export { formatUnits } from "./legend/formatUnits";
 export { buildOpaqueAhead, buildTransferFunction, rangeMayBeOpaque } from "./volume/transferFunction";
-export { CELL_TEXELS } from "./field/cellRanges";
+export { CELL_TEXELS, levelCellRanges } from "./field/cellRanges";
+export { BRICK_COLUMNS, BRICK_PITCH } from "./field/brickLayout";
 export {
   renderReferenceImage,
   marchRay,
@@ -78,7 +79,7 @@ export {
   type SampleVisitor,
   type ValueSource,
 } from "./volume/cpuRayCaster";
-export type { VolumeValues } from "./volume/cpuSampling";
+export type { BrickPages, VolumeValues } from "./volume/cpuSampling";
 export {
   KM_PER_DEGREE,
   MAXIMUM_STORM_SPEED_MPS,

@@ -1,4 +1,5 @@
-// Wind at a point and time from the field's two bracketing level textures (Eq. 13), with the metric
+// Wind at a point and time from the field's two bracketing steps (Eq. 13), each read through its bricks' page table
+// (glsl/common/bricks.chunk.glsl, before this chunk), with the metric
 // conversion of wind (m/s) into degrees per second. Shared by the three integrators and the update pass.
 // Needs defined before it: HEIGHT_COUNT (levels in field.grid.heights); EARTH_RADIUS_M (metres) and
 // MINIMUM_COS_LATITUDE (the pole guard, cos 89 degrees), from lib/particles/integrators.ts, so the GPU and its
@@ -7,14 +8,22 @@
 // Texture x runs west -> east over the level's cells, y south -> north, z over the irregular heights, so a
 // height becomes z through the u_heightsM lookup. NaN texels are missing data.
 
+// Each component's brick atlas and page table per step, and the level's columns and rows.
 uniform highp sampler3D u_u0;
 uniform highp sampler3D u_u1;
 uniform highp sampler3D u_v0;
 uniform highp sampler3D u_v1;
+uniform highp sampler2D u_uPages0;
+uniform highp sampler2D u_uPages1;
+uniform highp sampler2D u_vPages0;
+uniform highp sampler2D u_vPages1;
 #ifdef VERTICAL_MOTION
 uniform highp sampler3D u_w0;
 uniform highp sampler3D u_w1;
+uniform highp sampler2D u_wPages0;
+uniform highp sampler2D u_wPages1;
 #endif
+uniform vec2 u_levelSize;
 // west, south, east, north: outer cell edges of the level, degrees; east may exceed 180.
 uniform vec4 u_boundsDeg;
 // 1.0 when the domain spans all longitudes.
@@ -75,13 +84,13 @@ bool windAt(vec3 p, float weight, out vec3 windMps) {
     return false;
   }
 #endif
-  float u0 = texture(u_u0, uvw0).r;
-  float v0 = texture(u_v0, uvw0).r;
-  windMps.x = u0 + (texture(u_u1, uvw1).r - u0) * weight;
-  windMps.y = v0 + (texture(u_v1, uvw1).r - v0) * weight;
+  float u0 = brickTexture(u_u0, u_uPages0, uvw0, u_levelSize);
+  float v0 = brickTexture(u_v0, u_vPages0, uvw0, u_levelSize);
+  windMps.x = u0 + (brickTexture(u_u1, u_uPages1, uvw1, u_levelSize) - u0) * weight;
+  windMps.y = v0 + (brickTexture(u_v1, u_vPages1, uvw1, u_levelSize) - v0) * weight;
 #ifdef VERTICAL_MOTION
-  float w0 = texture(u_w0, uvw0).r;
-  windMps.z = w0 + (texture(u_w1, uvw1).r - w0) * weight;
+  float w0 = brickTexture(u_w0, u_wPages0, uvw0, u_levelSize);
+  windMps.z = w0 + (brickTexture(u_w1, u_wPages1, uvw1, u_levelSize) - w0) * weight;
 #endif
   return !(isMissing(windMps.x) || isMissing(windMps.y) || isMissing(windMps.z));
 }

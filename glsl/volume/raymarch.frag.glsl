@@ -228,7 +228,8 @@ void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
     int previous = -1;
     vec3 last0 = vec3(0.0);
     vec3 last1 = vec3(0.0);
-    ivec3 cells = textureSize(u_cellRanges0, 0);
+    vec3 cellTexels0 = CELL_TEXELS;
+    vec3 cellTexels1 = CELL_TEXELS;
 #endif
     for (int i = 0; i < count; i++) {
         float t = tEnter + (float(i) + offset) * dt;
@@ -245,17 +246,22 @@ void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
         stepCoordinates(uvw, uvw0, uvw1);
         vec3 here0 = uvw0 * u_volumeSize;
         vec3 here1 = uvw1 * u_volumeSize;
-        ivec3 c0 = cellOf(here0, cells);
-        ivec3 c1 = cellOf(here1, cells);
+        // Where no brick draws a step the sample reads missing data: it is not skipped, and adds nothing.
+        ivec3 c0;
+        ivec3 c1;
+        bool present0 = rangeCellOf(u_pages0, here0, c0, cellTexels0);
+        bool present1 = rangeCellOf(u_pages1, here1, c1, cellTexels1);
         if (c0 != cell0 || c1 != cell1) {
             cell0 = c0;
             cell1 = c1;
-            empty = !cellsMayBeOpaque(c0, c1, u_valueRange);
+            empty = present0 && present1 && !cellsMayBeOpaque(c0, c1, u_valueRange);
         }
         int ahead = 0;
         if (empty && previous >= 0) {
             float gap = float(i - previous);
-            float inCell = min(samplesInCell(here0, (here0 - last0) / gap), samplesInCell(here1, (here1 - last1) / gap));
+            float inCell = min(
+                samplesInCell(here0, (here0 - last0) / gap, cellTexels0),
+                samplesInCell(here1, (here1 - last1) / gap, cellTexels1));
             ahead = int(floor(min(inCell, float(count)))) - 1;
         }
         last0 = here0;

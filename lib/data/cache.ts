@@ -62,10 +62,28 @@ export class LruCache<K extends string | number, V> {
     this.evictOverBudget(key);
   }
 
+  /**
+   * Changes the bytes an entry counts for (its value grew or shrank), then evicts the least recently used unpinned
+   * other entries while over budget. No effect on an absent key.
+   */
+  setBytes(key: K, bytes: number): void {
+    const entry = this.entries.get(key);
+    if (entry === undefined) return;
+    if (!(bytes >= 0)) throw new DataUsageError(`LruCache.setBytes: bytes must be a number ≥ 0, got ${bytes}.`);
+    this.totalBytes += bytes - entry.bytes;
+    entry.bytes = bytes;
+    this.evictOverBudget(key);
+  }
+
   /** Keeps (true) or releases (false) an entry from eviction. No effect on an absent key. */
   setPinned(key: K, pinned: boolean): void {
     const entry = this.entries.get(key);
     if (entry !== undefined) entry.pinned = pinned;
+  }
+
+  /** Calls `visit` with each value, in no particular order, without marking any as used. */
+  forEach(visit: (value: V) => void): void {
+    for (const entry of this.entries.values()) visit(entry.value);
   }
 
   /** Removes an entry, calling onEvict; false when absent. */

@@ -35,35 +35,6 @@ export function selectLevel(manifest: Manifest, metresPerPixel: number, maximumS
   return levels.length - 1;
 }
 
-/** Bytes of one whole-level volume at `bytesPerSample` (2 for R16F, 4 for R32F or Float32Array). */
-export function levelVolumeBytes(manifest: Manifest, level: number, bytesPerSample: number): number {
-  const meta = manifest.tiles.levels[level];
-  return meta.longitude.count * meta.latitude.count * manifest.grid.heights.length * bytesPerSample;
-}
-
-/**
- * The finest level at or below `level` whose `volumeCount` whole-level volumes
- * fit in `budgetBytes` and whose every side is at most `maximumSize` texels.
- *
- * @returns A level index, or undefined when not even level 0 fits. Performance: O(levels).
- */
-export function fitLevelToBudget(
-  manifest: Manifest,
-  level: number,
-  bytesPerSample: number,
-  volumeCount: number,
-  budgetBytes: number,
-  maximumSize: number,
-): number | undefined {
-  if (manifest.grid.heights.length > maximumSize) return undefined;
-  for (let l = level; l >= 0; l--) {
-    const meta = manifest.tiles.levels[l];
-    const fitsSize = meta.longitude.count <= maximumSize && meta.latitude.count <= maximumSize;
-    if (fitsSize && levelVolumeBytes(manifest, l, bytesPerSample) * volumeCount <= budgetBytes) return l;
-  }
-  return undefined;
-}
-
 /** Writes into `range` the first and last cells of an axis overlapping [from, to] degrees; false when none does. */
 function axisRange(axis: GridAxis, from: number, to: number, range: Int32Array): boolean {
   const edge = axis.start - axis.step / 2;
@@ -76,7 +47,13 @@ function axisRange(axis: GridAxis, from: number, to: number, range: Int32Array):
 const scratchColumns = new Int32Array(2);
 const scratchRows = new Int32Array(2);
 
-function markColumns(level: LevelMeta, maxColumns: number, from: number, to: number, mask: Uint8Array): void {
+function markColumns(
+  level: Pick<LevelMeta, "longitude" | "tilesX">,
+  maxColumns: number,
+  from: number,
+  to: number,
+  mask: Uint8Array,
+): void {
   if (!axisRange(level.longitude, from, to, scratchColumns)) return;
   const x0 = Math.floor(scratchColumns[0] / maxColumns);
   const x1 = Math.floor(scratchColumns[1] / maxColumns);
@@ -94,7 +71,7 @@ function markColumns(level: LevelMeta, maxColumns: number, from: number, to: num
  * @param mask - At least tilesX · tilesY entries.
  */
 export function tilesInRectangleInto(
-  level: LevelMeta,
+  level: Pick<LevelMeta, "longitude" | "latitude" | "tilesX" | "tilesY">,
   maxColumns: number,
   west: number,
   south: number,
@@ -135,7 +112,7 @@ export function tilesInRectangleInto(
  *   per frame, use {@link tilesInRectangleInto}.
  */
 export function tilesInRectangle(
-  level: LevelMeta,
+  level: Pick<LevelMeta, "longitude" | "latitude" | "tilesX" | "tilesY">,
   maxColumns: number,
   west: number,
   south: number,

@@ -1,49 +1,66 @@
 import { LruCache } from "../data/cache";
-import { tilePlacementInto, type TilePlacement } from "../data/tileGrid";
-import type { Context, Texture3D } from "../cesium/types";
+import type { Context } from "../cesium/types";
 import type { TileStore } from "./TileStore";
-import { addTileToRanges, cellGridSize, createCellRanges } from "./cellRanges";
-import {
-  createCellRangeTexture,
-  createLevelTexture,
-  uploadCellRanges,
-  uploadTile,
-  type TextureFormat,
-} from "./volumeTexture";
-
-/** One whole-level 3D texture, which of its tiles are on the GPU, and its cells' value ranges (cellRanges.ts). */
-export interface LevelTexture {
-  readonly texture: Texture3D;
-  /** 1 for each tile (y · tilesX + x) uploaded. */
-  readonly uploaded: Uint8Array;
-  /** (min, max) of each cell over the tiles uploaded, on the CPU. */
-  readonly ranges: Float32Array;
-  /** The same ranges on the GPU (RG32F, one texel a cell), for empty-space skipping. */
-  readonly rangeTexture: Texture3D;
-}
-
-// The GPU's copy rounds each value; R16F by up to 2⁻¹¹ of it. A cell's range is widened by that much.
-const HALF_FLOAT_SLACK = 2 ** -11;
+import { brickGridOf, forEachBrickTile, type BrickGrid, type BrickSource } from "./brickLayout";
+import { BrickPyramid } from "./BrickPyramid";
+import type { BrickMarks } from "./brickSelection";
+import type { TextureFormat } from "./volumeTexture";
 
 /**
- * Level textures on the GPU, one per (variable, time, level), each tile copied
- * in once as it arrives, kept in an LRU under the GPU-memory budget; eviction
- * destroys the texture. Textures on screen are pinned so eviction spares them.
+ * The tiles of one (variable, time, level) as a BrickPyramid reads them: pointed at a level before each use, so
+ * that one object serves every call and a frame allocates nothing.
+ */
+class TileSource implements BrickSource {
+  columns = 0;
+  rows = 0;
+  depth = 0;
+  tileColumns = 0;
+  tilesX = 0;
+  variable = 0;
+  timeIndex = 0;
+  level = 0;
+
+  constructor(private readonly tiles: TileStore) {}
+
+  point(variable: number, timeIndex: number, level: number): this {
+    const manifest = this.tiles.manifest;
+    const meta = manifest.tiles.levels[level];
+    this.columns = meta.longitude.count;
+    this.rows = meta.latitude.count;
+    this.depth = manifest.grid.heights.length;
+    this.tileColumns = manifest.tiles.maxColumns;
+    this.tilesX = meta.tilesX;
+    this.variable = variable;
+    this.timeIndex = timeIndex;
+    this.level = level;
+    return this;
+  }
+
+  readonly tileAt = (x: number, y: number): Float32Array | undefined =>
+    this.tiles.request(this.variable, this.timeIndex, this.level, y * this.tilesX + x);
+}
+
+/**
+ * Brick pyramids on the GPU (BrickPyramid: the bricks in view at the levels they need, and a page table), one per
+ * (variable, time step), kept in an LRU under the GPU-memory budget; eviction destroys them. Those on screen are
+ * pinned so eviction spares them.
  */
 export class TextureStore {
-  private readonly cache: LruCache<number, LevelTexture>;
-  private readonly placement: TilePlacement = { column0: 0, row0: 0, width: 0, height: 0, depth: 0 };
-  private readonly cells: [number, number, number] = [0, 0, 0];
-  private readonly size: [number, number, number] = [0, 0, 0];
+  private readonly cache: LruCache<number, BrickPyramid>;
+  private readonly source: TileSource;
+  private readonly sourceOf = (level: number): BrickSource =>
+    this.source.point(this.source.variable, this.source.timeIndex, level);
+  /** Each level's brick grid. */
+  readonly brickGrids: readonly BrickGrid[];
+  private readonly result = { pyramid: undefined as unknown as BrickPyramid, complete: false, covered: false };
 
   constructor(
     private readonly tiles: TileStore,
     budgetBytes: number,
   ) {
-    this.cache = new LruCache(budgetBytes, (_key, value) => {
-      value.texture.destroy();
-      value.rangeTexture.destroy();
-    });
+    this.cache = new LruCache(budgetBytes, (_key, value) => value.destroy());
+    this.source = new TileSource(tiles);
+    this.brickGrids = tiles.manifest.tiles.levels.map(brickGridOf);
   }
 
   /** GPU bytes held now. */
@@ -51,62 +68,70 @@ export class TextureStore {
     return this.cache.bytes;
   }
 
+  /** Bricks on the GPU now, over every variable and time step. */
+  get residentBricks(): number {
+    let count = 0;
+    this.cache.forEach((pyramid) => (count += pyramid.residentCount));
+    return count;
+  }
+
+  private key(variable: number, timeIndex: number): number {
+    return variable * this.tiles.manifest.times.length + timeIndex;
+  }
+
   /**
-   * Makes sure the level texture exists and holds every tile marked in
-   * `needed`: uploads those already decoded and requests the others.
+   * Makes sure the bricks marked in `marks` (`count` of them) of one variable at one time step are on the GPU, and
+   * points its page table of `drawnLevel` at them: uploads those whose tiles are decoded and requests the others.
+   * `stamp` is the frame asking (growing frame by frame).
    *
-   * @returns The texture when all needed tiles are on the GPU, else undefined.
-   * Performance: creating a texture uploads a whole level once; then each tile is uploaded once; no allocation otherwise.
+   * @returns The pyramid, and whether every marked brick is on the GPU (`complete`) and every wanted one drawn
+   *   (`covered`, by an ancestor where it is not); the object is reused by the next call. Performance: see
+   *   BrickPyramid.update.
    */
   update(
     context: Context,
     format: TextureFormat,
     variable: number,
     timeIndex: number,
-    level: number,
-    needed: Uint8Array,
-  ): LevelTexture | undefined {
-    const key = this.tiles.levelKey(variable, timeIndex, level);
-    const manifest = this.tiles.manifest;
-    const meta = manifest.tiles.levels[level];
-    let entry = this.cache.get(key);
-    if (entry === undefined) {
-      const depth = manifest.grid.heights.length;
-      const label = `${this.tiles.variableNames[variable]} at time ${timeIndex}, level ${level}`;
-      const texture = createLevelTexture(context, format, meta.longitude.count, meta.latitude.count, depth, label);
-      const ranges = createCellRanges([texture.width, texture.height, texture.depth]);
-      const cells = cellGridSize([texture.width, texture.height, texture.depth], this.cells);
-      const rangeTexture = createCellRangeTexture(context, cells, ranges);
-      entry = { texture, uploaded: new Uint8Array(meta.tilesX * meta.tilesY), ranges, rangeTexture };
-      const texels = meta.longitude.count * meta.latitude.count * depth;
-      this.cache.set(key, entry, texels * format.bytesPerSample + ranges.byteLength);
+    marks: BrickMarks,
+    count: number,
+    drawnLevel: number,
+    stamp: number,
+  ): { pyramid: BrickPyramid; complete: boolean; covered: boolean } {
+    const key = this.key(variable, timeIndex);
+    let pyramid = this.cache.get(key);
+    if (pyramid === undefined) {
+      const label = `${this.tiles.variableNames[variable]} at time ${timeIndex}`;
+      const depth = this.tiles.manifest.grid.heights.length;
+      pyramid = new BrickPyramid(context, format, this.brickGrids, depth, label);
+      this.cache.set(key, pyramid, pyramid.bytes);
     }
-    let complete = true;
-    let rangesChanged = false;
-    for (let i = 0; i < entry.uploaded.length; i++) {
-      if (needed[i] === 0 || entry.uploaded[i] === 1) continue;
-      const tile = this.tiles.request(variable, timeIndex, level, i);
-      if (tile === undefined) {
-        complete = false;
-        continue;
-      }
-      tilePlacementInto(manifest, level, i % meta.tilesX, Math.floor(i / meta.tilesX), this.placement);
-      uploadTile(entry.texture, format, tile, this.placement);
-      const size = this.size;
-      size[0] = entry.texture.width;
-      size[1] = entry.texture.height;
-      size[2] = entry.texture.depth;
-      addTileToRanges(entry.ranges, size, tile, this.placement, format.bytesPerSample === 2 ? HALF_FLOAT_SLACK : 0);
-      entry.uploaded[i] = 1;
-      rangesChanged = true;
-    }
-    if (rangesChanged) uploadCellRanges(entry.rangeTexture, entry.ranges);
-    return complete ? entry : undefined;
+    this.source.point(variable, timeIndex, 0);
+    const state = pyramid.update(marks, count, drawnLevel, stamp, this.sourceOf);
+    this.cache.setBytes(key, pyramid.bytes);
+    this.result.pyramid = pyramid;
+    this.result.complete = state.complete;
+    this.result.covered = state.covered;
+    return this.result;
   }
 
-  /** Keeps (true) or releases (false) a level texture from eviction. */
-  setPinned(variable: number, timeIndex: number, level: number, pinned: boolean): void {
-    this.cache.setPinned(this.tiles.levelKey(variable, timeIndex, level), pinned);
+  /** Starts loading the tiles the bricks marked in `marks` read (the next time step, before it is shown). */
+  prefetch(variable: number, timeIndex: number, marks: BrickMarks): void {
+    for (let level = 0; level < marks.length; level++) {
+      const source = this.source.point(variable, timeIndex, level);
+      const grid = this.brickGrids[level];
+      const levelMarks = marks[level];
+      for (let b = 0; b < levelMarks.length; b++) {
+        if (levelMarks[b] === 0) continue;
+        const bx = b % grid.tilesX;
+        forEachBrickTile(source, bx, (b - bx) / grid.tilesX, (x, y) => source.tileAt(x, y) !== undefined);
+      }
+    }
+  }
+
+  /** Keeps (true) or releases (false) a pyramid from eviction. */
+  setPinned(variable: number, timeIndex: number, pinned: boolean): void {
+    this.cache.setPinned(this.key(variable, timeIndex), pinned);
   }
 
   /** Destroys every texture. */

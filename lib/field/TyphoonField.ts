@@ -1,11 +1,10 @@
 import decodeWorkerSource from "worker-source:../data/decodeWorker";
 import { TileDecoder } from "../data/tileDecoder";
-import { DeveloperError, Event } from "cesium";
+import { DeveloperError, Event, SceneMode, type Cartesian3 } from "cesium";
 import { assertCapabilities } from "../cesium/capabilities";
 import { ContextLimits } from "../cesium/renderer";
 import type { Context } from "../cesium/types";
 import type { FetchLike } from "../data/loader";
-import { fitLevelToBudget, selectLevel, tilesInRectangleInto } from "../data/lod";
 import type { Grid, Manifest } from "../data/manifestTypes";
 import { bracketTimeInto, timesToMs, type TimeBracket } from "../data/timeline";
 import type { FieldVariable, TyphoonFieldError, TyphoonFieldOptions, VolumeBounds, VolumeTextures } from "./fieldTypes";
@@ -14,16 +13,18 @@ import { FIELD_DEFAULTS, resolveFieldOptions, type ResolvedFieldOptions } from "
 import { prepareSampleTiles, sampleTiles, type SampledTimes } from "./fieldSampling";
 import { toTimeMs, type FieldTime } from "./fieldTime";
 import { loadLevelVolume } from "./fieldLoads";
-import { TextureStore, type LevelTexture } from "./TextureStore";
+import { TextureStore } from "./TextureStore";
+import { BrickPyramid, maximumAtlasBricks } from "./BrickPyramid";
+import { createBrickMarks, selectBricks, selectLevelBricks, type BrickMarks, type BrickView } from "./brickSelection";
 import { TileStore, type TileFailure } from "./TileStore";
 import { metresPerPixelOf, viewRectangleDegreesOf, type FieldView } from "./viewMetrics";
 import { chooseTextureFormat, type TextureFormat } from "./volumeTexture";
 import { createStormMotion, stormMotionInto, type TimeBlending } from "./stormMotion";
 
-/** The pair of level textures a variable shows now, kept until a newer pair is complete. */
+/** The pair of brick pyramids a variable shows now, kept until a newer pair covers the view. */
 interface ShownPair {
-  entry0: LevelTexture | undefined;
-  entry1: LevelTexture | undefined;
+  entry0: BrickPyramid | undefined;
+  entry1: BrickPyramid | undefined;
   result: VolumeTextures | undefined;
   /** The frame that last asked for this variable (frameNumber, or a count of calls without one). */
   askedFrame: number;
@@ -32,7 +33,25 @@ interface ShownPair {
 }
 
 const scratchBracket: TimeBracket = { index0: 0, index1: 0, weight: 0 };
+const scratchBrickView = {
+  cameraPosition: undefined as Cartesian3 | undefined,
+  pixelsAngle: 0,
+  metresPerPixel: 1,
+  rectangle: undefined as Float64Array | undefined,
+  heightRangeM: [0, 0] as [number, number],
+};
 const scratchView = new Float64Array(4);
+
+/** The bricks a frame wants (brickSelection.ts), chosen once per frame and format for every variable. */
+interface ViewSelection {
+  stamp: number;
+  bytesPerSample: number;
+  /** False when not even level 0's bricks in view fit the budget. */
+  fits: boolean;
+  count: number;
+  /** The finest level wanted: the level the page tables map from. */
+  drawnLevel: number;
+}
 
 /**
  * A typhoon tile set in the browser: its manifest, its decoded tiles on the
@@ -72,8 +91,11 @@ export class TyphoonField {
   private readonly variableIndex = new Map<string, number>();
   private readonly formats: (TextureFormat | undefined)[];
   private readonly shown: ShownPair[];
-  private readonly needed: Uint8Array[];
+  private readonly marks: BrickMarks;
+  private readonly inView: BrickMarks;
+  private readonly selection: ViewSelection = { stamp: -1, bytesPerSample: 0, fits: false, count: 0, drawnLevel: 0 };
   private readonly bounds: VolumeBounds[];
+  private readonly levelSizes: [number, number, number][];
   private destroyed = false;
   /** The newest frame any variable was asked for in (see {@link tilesLoaded}). */
   private newestFrame = -1;
@@ -130,8 +152,14 @@ export class TyphoonField {
       askedFrame: -1,
       current: false,
     }));
-    this.needed = manifest.tiles.levels.map((level) => new Uint8Array(level.tilesX * level.tilesY));
+    this.marks = createBrickMarks(this.textures.brickGrids);
+    this.inView = createBrickMarks(this.textures.brickGrids);
     const heights = manifest.grid.heights;
+    this.levelSizes = manifest.tiles.levels.map((level) => [
+      level.longitude.count,
+      level.latitude.count,
+      heights.length,
+    ]);
     this.bounds = manifest.tiles.levels.map((level) => ({
       west: level.longitude.start - level.longitude.step / 2,
       south: level.latitude.start - level.latitude.step / 2,
@@ -265,23 +293,43 @@ export class TyphoonField {
       this.manifest.variables[variable],
       this.options.preferFloatTextures,
     ));
-    const level = this.viewLevel(frameState, format);
-    if (level === undefined) {
+    const stamp = shown.askedFrame;
+    const selection = this.selectView(frameState, format, stamp);
+    if (!selection.fits) {
       this.reportLevelTooLarge();
       return undefined;
     }
-    const needed = this.markNeededTiles(frameState, level);
     const { index0, index1 } = scratchBracket;
-    const entry0 = this.textures.update(context, format, v, index0, level, needed);
-    const entry1 = index1 === index0 ? entry0 : this.textures.update(context, format, v, index1, level, needed);
-    if (index1 + 1 < this.times.length) this.prefetch(v, index1 + 1, level, needed);
-    if (entry0 !== undefined && entry1 !== undefined && (entry0 !== shown.entry0 || entry1 !== shown.entry1)) {
-      this.show(v, shown, entry0, entry1, index0, index1, level, format);
+    const { count, drawnLevel } = selection;
+    const state0 = this.textures.update(context, format, v, index0, this.marks, count, drawnLevel, stamp);
+    const entry0 = state0.pyramid;
+    let complete = state0.complete;
+    let covered = state0.covered;
+    let entry1 = entry0;
+    if (index1 !== index0) {
+      const state1 = this.textures.update(context, format, v, index1, this.marks, count, drawnLevel, stamp);
+      entry1 = state1.pyramid;
+      complete &&= state1.complete;
+      covered &&= state1.covered;
+    }
+    // The pair still shown while a newer one loads follows the view too, so that both its steps map one level.
+    const result0 = shown.result;
+    if (result0 !== undefined) {
+      const { timeIndex0: t0, timeIndex1: t1 } = result0;
+      if (t0 !== index0 && t0 !== index1)
+        this.textures.update(context, format, v, t0, this.marks, count, drawnLevel, stamp);
+      if (t1 !== t0 && t1 !== index0 && t1 !== index1) {
+        this.textures.update(context, format, v, t1, this.marks, count, drawnLevel, stamp);
+      }
+    }
+    if (index1 + 1 < this.times.length) this.textures.prefetch(v, index1 + 1, this.marks);
+    if (covered && (entry0 !== shown.entry0 || entry1 !== shown.entry1)) {
+      this.show(v, shown, entry0, entry1, index0, index1, format);
     }
     const result = shown.result;
-    shown.current =
-      result !== undefined && result.level === level && result.timeIndex0 === index0 && result.timeIndex1 === index1;
+    shown.current = result !== undefined && complete && result.timeIndex0 === index0 && result.timeIndex1 === index1;
     if (result === undefined) return undefined;
+    this.refresh(result, shown.entry0!, shown.entry1!);
     const t0 = this.timesMs[result.timeIndex0];
     const t1 = this.timesMs[result.timeIndex1];
     result.weight = t1 === t0 ? 0 : Math.min(1, Math.max(0, (timeMs - t0) / (t1 - t0)));
@@ -319,6 +367,14 @@ export class TyphoonField {
     return { gpu: this.textures.bytes, cpu: this.tiles.cacheBytes };
   }
 
+  /**
+   * Bricks (docs/field.md): `resident` on the GPU now, over every variable and time step; `wanted` by the newest
+   * frame for each variable and step (its bricks at their levels and their ancestors). For benchmarks and diagnostics.
+   */
+  get bricks(): { resident: number; wanted: number } {
+    return { resident: this.textures.residentBricks, wanted: this.selection.fits ? this.selection.count : 0 };
+  }
+
   /** Web Workers decoding tiles off the main thread (0 where the page cannot start them, or with `decodeWorkers: 0`). */
   get decodeWorkerCount(): number {
     return this.tiles.decodeWorkerCount;
@@ -339,24 +395,79 @@ export class TyphoonField {
   }
 
   /**
-   * The level the view's screen-space error asks for, made coarser until the resident textures fit the budget;
-   * undefined when even level 0 does not.
+   * The bricks this frame wants, into `this.marks`: each at the level its own screen-space error asks for (a
+   * perspective camera in 3D), or one level for the whole view (2D and Columbus view: their metres per pixel; no
+   * camera: the finest level), made coarser until they fit one atlas and, `pyramidsPerVariable` times for each variable
+   * in use, the budget.
+   * Chosen once per frame (`stamp`) and bytes per sample, for every variable.
    */
-  private viewLevel(view: FieldView, format: TextureFormat): number | undefined {
-    const finest = this.manifest.tiles.levels.length - 1;
-    const metresPerPixel = metresPerPixelOf(view, this.grid.heights[this.grid.heights.length - 1]);
-    const wanted =
-      metresPerPixel === undefined
-        ? finest
-        : selectLevel(this.manifest, metresPerPixel, this.options.maximumScreenSpaceError);
-    return fitLevelToBudget(
-      this.manifest,
-      wanted,
-      format.bytesPerSample,
-      FIELD_DEFAULTS.residentVolumeCount,
-      this.options.gpuMemoryBudgetBytes,
-      ContextLimits.maximum3DTextureSize,
-    );
+  private selectView(view: FieldView, format: TextureFormat, stamp: number): ViewSelection {
+    const selection = this.selection;
+    if (selection.stamp === stamp && selection.bytesPerSample === format.bytesPerSample) return selection;
+    selection.stamp = stamp;
+    selection.bytesPerSample = format.bytesPerSample;
+    selection.fits = false;
+    const grids = this.textures.brickGrids;
+    const heights = this.grid.heights;
+    if (heights.length > ContextLimits.maximum3DTextureSize) return selection;
+    const rectangle = viewRectangleDegreesOf(view, scratchView) ? scratchView : undefined;
+    const brickView = this.brickViewOf(view);
+    const pyramids = this.pyramidsInUse(stamp);
+    if (brickView !== undefined) {
+      let sse = this.options.maximumScreenSpaceError;
+      for (let attempt = 0; attempt < 16; attempt++, sse *= 2) {
+        const chosen = selectBricks(grids, brickView, sse, this.marks, this.inView);
+        if (this.fits(chosen.count, format, pyramids)) return this.chosen(chosen.count, chosen.finestLevel);
+        if (chosen.finestLevel === 0) break;
+      }
+    }
+    // One level for the whole view: the finest that fits (no camera), or level 0 as the last resort.
+    for (let level = brickView === undefined ? grids.length - 1 : 0; level >= 0; level--) {
+      const count = selectLevelBricks(grids, level, rectangle, this.marks);
+      if (this.fits(count, format, pyramids)) return this.chosen(count, level);
+    }
+    return selection;
+  }
+
+  /** Whether `count` bricks fit one atlas, and `pyramids` pyramids of them the budget. */
+  private fits(count: number, format: TextureFormat, pyramids: number): boolean {
+    const grids = this.textures.brickGrids;
+    const bytes = BrickPyramid.bytesFor(count, grids, this.grid.heights.length, format.bytesPerSample);
+    return count <= maximumAtlasBricks() && bytes * pyramids <= this.options.gpuMemoryBudgetBytes;
+  }
+
+  /** Pyramids the budget holds: pyramidsPerVariable for each variable asked for in this frame or the one before. */
+  private pyramidsInUse(stamp: number): number {
+    let variables = 0;
+    for (const shown of this.shown) if (shown.askedFrame >= stamp - 1) variables++;
+    return FIELD_DEFAULTS.pyramidsPerVariable * Math.max(1, variables);
+  }
+
+  private chosen(count: number, drawnLevel: number): ViewSelection {
+    this.selection.fits = true;
+    this.selection.count = count;
+    this.selection.drawnLevel = drawnLevel;
+    return this.selection;
+  }
+
+  /** What brickSelection needs of the view; undefined without a camera. */
+  private brickViewOf(view: FieldView): BrickView | undefined {
+    const camera = view.camera;
+    const heights = this.grid.heights;
+    const metresPerPixel = metresPerPixelOf(view, heights[heights.length - 1]);
+    if (camera === undefined || metresPerPixel === undefined) return undefined;
+    const frustum = camera.frustum as { fovy?: number };
+    const perspective3D = frustum.fovy !== undefined && (view.mode === undefined || view.mode === SceneMode.SCENE3D);
+    const b = scratchBrickView;
+    b.cameraPosition = perspective3D ? camera.positionWC : undefined;
+    b.pixelsAngle = perspective3D
+      ? (2 * Math.tan(frustum.fovy! / 2)) / Math.max(1, view.context.drawingBufferHeight)
+      : 0;
+    b.metresPerPixel = metresPerPixel;
+    b.rectangle = viewRectangleDegreesOf(view, scratchView) ? scratchView : undefined;
+    b.heightRangeM[0] = heights[0];
+    b.heightRangeM[1] = heights[heights.length - 1];
+    return b;
   }
 
   /** Reports once that no level fits (the primitives then draw nothing rather than throw out of their update()). */
@@ -365,70 +476,52 @@ export class TyphoonField {
     this.levelTooLargeReported = true;
     this.reportGpuLimit(
       "TyphoonField",
-      `TyphoonField: even level 0 of this tile set does not fit gpuMemoryBudgetBytes (${this.options.gpuMemoryBudgetBytes}) ` +
-        `× ${FIELD_DEFAULTS.residentVolumeCount} volumes or the maximum 3D texture size (${ContextLimits.maximum3DTextureSize}); ` +
+      `TyphoonField: even level 0's bricks in view do not fit gpuMemoryBudgetBytes (${this.options.gpuMemoryBudgetBytes}) ` +
+        `(${FIELD_DEFAULTS.pyramidsPerVariable} time steps of each variable drawn) or the maximum 3D texture size ` +
+        `(${ContextLimits.maximum3DTextureSize}); ` +
         "nothing of it is drawn. Raise gpuMemoryBudgetBytes or build coarser tiles.",
     );
-  }
-
-  private markNeededTiles(view: FieldView, level: number): Uint8Array {
-    const needed = this.needed[level];
-    const meta = this.manifest.tiles.levels[level];
-    const known = viewRectangleDegreesOf(view, scratchView);
-    const count = known
-      ? tilesInRectangleInto(
-          meta,
-          this.manifest.tiles.maxColumns,
-          scratchView[0],
-          scratchView[1],
-          scratchView[2],
-          scratchView[3],
-          needed,
-        )
-      : 0;
-    // With the volume off screen (or no camera) keep every tile wanted, so a pair still completes.
-    if (count === 0) needed.fill(1);
-    return needed;
-  }
-
-  private prefetch(variable: number, timeIndex: number, level: number, needed: Uint8Array): void {
-    for (let i = 0; i < needed.length; i++) {
-      if (needed[i] === 1) this.tiles.request(variable, timeIndex, level, i);
-    }
   }
 
   private show(
     v: number,
     shown: ShownPair,
-    entry0: LevelTexture,
-    entry1: LevelTexture,
+    entry0: BrickPyramid,
+    entry1: BrickPyramid,
     index0: number,
     index1: number,
-    level: number,
     format: TextureFormat,
   ): void {
     if (shown.result !== undefined) {
-      this.textures.setPinned(v, shown.result.timeIndex0, shown.result.level, false);
-      this.textures.setPinned(v, shown.result.timeIndex1, shown.result.level, false);
+      this.textures.setPinned(v, shown.result.timeIndex0, false);
+      this.textures.setPinned(v, shown.result.timeIndex1, false);
     }
-    this.textures.setPinned(v, index0, level, true);
-    this.textures.setPinned(v, index1, level, true);
+    this.textures.setPinned(v, index0, true);
+    this.textures.setPinned(v, index1, true);
     shown.entry0 = entry0;
     shown.entry1 = entry1;
     const result = shown.result ?? ({} as VolumeTextures);
-    result.texture0 = entry0.texture;
-    result.texture1 = entry1.texture;
-    result.ranges0 = entry0.ranges;
-    result.ranges1 = entry1.ranges;
-    result.rangeTexture0 = entry0.rangeTexture;
-    result.rangeTexture1 = entry1.rangeTexture;
     result.timeIndex0 = index0;
     result.timeIndex1 = index1;
-    result.level = level;
     result.linear = format.linear;
-    result.bounds = this.bounds[level];
     result.motion ??= createStormMotion();
     shown.result = result;
+  }
+
+  /** Points `result` at its pyramids' current textures (an atlas is replaced when it grows) and drawn level. */
+  private refresh(result: VolumeTextures, entry0: BrickPyramid, entry1: BrickPyramid): void {
+    const level = entry0.drawnLevel;
+    result.atlas0 = entry0.atlas;
+    result.atlas1 = entry1.atlas;
+    result.pageTable0 = entry0.pageTable;
+    result.pageTable1 = entry1.pageTable;
+    result.pageLevels0 = entry0.pageLevels;
+    result.pageLevels1 = entry1.pageLevels;
+    result.rangeTexture0 = entry0.rangeAtlas;
+    result.rangeTexture1 = entry1.rangeAtlas;
+    result.level = level;
+    result.size = this.levelSizes[level];
+    result.bounds = this.bounds[level];
   }
 
   private raiseError(failure: TileFailure): void {

@@ -5,6 +5,7 @@
  * with no value holds (+∞, −∞), an empty range. Filled as tiles arrive, on the CPU, as the tiles are uploaded.
  */
 import type { TilePlacement } from "../data/tileGrid";
+import { BRICK_COLUMNS, BRICK_PITCH } from "./brickLayout";
 
 /** Texels of a cell along x (west → east), y (south → north) and z (levels). */
 export const CELL_TEXELS: readonly [number, number, number] = [8, 8, 4];
@@ -72,3 +73,77 @@ export function addTileToRanges(
 }
 
 const scratchCells: [number, number, number] = [0, 0, 0];
+
+/**
+ * The cell ranges of a whole level volume (index i + nx · (j + ny · k)), as the GPU's bricks hold them: for the CPU
+ * twin of empty-space skipping. Performance: O(volume), allocates the ranges.
+ */
+export function levelCellRanges(
+  values: Float32Array,
+  size: readonly [number, number, number],
+  slack: number,
+): Float32Array {
+  const ranges = createCellRanges(size);
+  addTileToRanges(
+    ranges,
+    size,
+    values,
+    { column0: 0, row0: 0, width: size[0], height: size[1], depth: size[2] },
+    slack,
+  );
+  return ranges;
+}
+
+/** Cells of a brick (lib/field/brickLayout.ts) along x and y, and texels of a cell along z: BRICK_COLUMNS / 8 and 4. */
+export const BRICK_CELLS: readonly [number, number, number] = [
+  BRICK_COLUMNS / CELL_TEXELS[0],
+  BRICK_COLUMNS / CELL_TEXELS[1],
+  CELL_TEXELS[2],
+];
+
+/**
+ * The cell ranges of one brick from its values with their border (gatherBrick's BRICK_PITCH² · depth), into `out`:
+ * 8 × 8 × ⌈depth / 4⌉ interleaved (min, max), x fastest, each over its cell and the one-texel border around it (the
+ * same values as the whole level's cells, the border holding the neighbours and the level's edges repeated).
+ * Performance: O(brick texels), no allocation.
+ */
+export function brickCellRangesInto(
+  brick: Float32Array,
+  depth: number,
+  slack: number,
+  out: Float32Array,
+): Float32Array {
+  const [cx, cy] = BRICK_CELLS;
+  const mz = CELL_TEXELS[2];
+  const cz = Math.ceil(depth / mz);
+  for (let c = 0; c < 2 * cx * cy * cz; c += 2) {
+    out[c] = Infinity;
+    out[c + 1] = -Infinity;
+  }
+  for (let z = 0; z < cz; z++) {
+    const k0 = Math.max(0, z * mz - 1);
+    const k1 = Math.min(depth - 1, z * mz + mz);
+    for (let y = 0; y < cy; y++) {
+      for (let x = 0; x < cx; x++) {
+        let low = Infinity;
+        let high = -Infinity;
+        for (let k = k0; k <= k1; k++) {
+          for (let j = y * CELL_TEXELS[1]; j < y * CELL_TEXELS[1] + CELL_TEXELS[1] + 2; j++) {
+            const row = BRICK_PITCH * (j + BRICK_PITCH * k);
+            for (let i = x * CELL_TEXELS[0]; i < x * CELL_TEXELS[0] + CELL_TEXELS[0] + 2; i++) {
+              const value = brick[row + i];
+              if (value < low) low = value;
+              if (value > high) high = value;
+            }
+          }
+        }
+        const c = 2 * (x + cx * (y + cy * z));
+        if (low <= high) {
+          out[c] = low - Math.abs(low) * slack;
+          out[c + 1] = high + Math.abs(high) * slack;
+        }
+      }
+    }
+  }
+  return out;
+}

@@ -87,10 +87,10 @@ export const FIELD_OPTIONS: OptionTable<ResolvedFieldOptions> = Object.freeze({
 export const FIELD_DEFAULTS = Object.freeze({
   ...defaultsOf(FIELD_OPTIONS),
   /**
-   * Whole-level textures the budget must hold at once: the pair on screen and
-   * the next pair streaming in behind it.
+   * Brick pyramids (one variable at one time step, lib/field/BrickPyramid.ts) the budget must hold per variable in
+   * use: the pair on screen and a new pair streaming in behind it (after a jump in time).
    */
-  residentVolumeCount: 4,
+  pyramidsPerVariable: 4,
 });
 
 /** Checks every option (naming it as `options.<name>`) and fills the rest from the table's defaults. */

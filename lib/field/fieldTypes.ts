@@ -1,4 +1,4 @@
-import type { Texture3D } from "../cesium/types";
+import type { Texture, Texture3D } from "../cesium/types";
 import type { FetchLike } from "../data/loader";
 import type { VariableRole } from "../data/manifestTypes";
 import type { TimeMode } from "../data/timeline";
@@ -74,25 +74,40 @@ export interface VolumeBounds {
   readonly maximumHeightM: number;
 }
 
-/** Two time steps of one variable on the GPU, to blend as value = texel0 + (texel1 − texel0) · weight. */
+/**
+ * Two time steps of one variable on the GPU, to blend as value = texel0 + (texel1 − texel0) · weight. Each step is a
+ * brick atlas and a page table (lib/field/BrickPyramid.ts; read in GLSL with glsl/common/bricks.chunk.glsl): bricks
+ * of several levels, each where the view's screen-space error wants it, mapped from the drawn level `level`.
+ */
 export interface VolumeTextures {
-  /** Earlier step, R16F or R32F; NaN texels are missing data (or tiles not loaded). */
-  texture0: Texture3D;
-  /** Later step (the same texture as texture0 at the ends of the time range). */
-  texture1: Texture3D;
+  /** Earlier step's bricks, R16F or R32F; NaN texels are missing data. */
+  atlas0: Texture3D;
+  /** Later step's bricks (the same atlas as atlas0 at the ends of the time range). */
+  atlas1: Texture3D;
   /**
-   * Each step's cell ranges (lib/field/cellRanges.ts: (min, max) per cell of CELL_TEXELS texels, widened by the
-   * one-texel border a trilinear read reaches), on the CPU and as RG32F textures, for empty-space skipping.
+   * Where each brick of the drawn level finds its values in atlas0, RGBA32F, one texel a brick: (x, y, s, 1) such that
+   * a drawn-level texel position t reads the atlas at t · s + (x, y) (s < 1 where a coarser brick draws it); w 0 where
+   * none does (missing).
    */
-  ranges0: Float32Array;
-  ranges1: Float32Array;
+  pageTable0: Texture;
+  pageTable1: Texture;
+  /** The page tables' levels on the CPU (for CPU twins): the level drawing each drawn-level brick, −1 for none. */
+  pageLevels0: Int8Array;
+  pageLevels1: Int8Array;
+  /** The drawn level's size in texels (columns, rows, heights): the space the page tables map from. */
+  size: readonly [number, number, number];
+  /**
+   * Each step's cell ranges for empty-space skipping (lib/field/cellRanges.ts): RG32F (min, max) per cell of 8 × 8
+   * texels × 4 levels of each brick, widened by the one-texel border a trilinear read reaches, at the brick's slot
+   * (8 × 8 cells a slot).
+   */
   rangeTexture0: Texture3D;
   rangeTexture1: Texture3D;
   /** In [0, 1]. */
   weight: number;
   timeIndex0: number;
   timeIndex1: number;
-  /** Pyramid level of both textures. */
+  /** The drawn level: the finest level the view wants, whose brick grid the page tables cover. */
   level: number;
   /** False when the textures are R32F that the GPU samples NEAREST. */
   linear: boolean;

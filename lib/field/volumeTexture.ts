@@ -4,6 +4,7 @@ import {
   PixelDatatype,
   PixelFormat,
   Sampler,
+  Texture,
   Texture3D,
   TextureMagnificationFilter,
   TextureMinificationFilter,
@@ -12,7 +13,8 @@ import {
 import type { Context } from "../cesium/types";
 import { HALF_FLOAT_MAX, encodeHalfFloats } from "../data/halfFloat";
 import type { VariableMeta } from "../data/manifestTypes";
-import type { TilePlacement } from "../data/tileGrid";
+import { BRICK_PITCH } from "./brickLayout";
+import { BRICK_CELLS } from "./cellRanges";
 
 /** How a variable is stored on the GPU. */
 export interface TextureFormat {
@@ -37,34 +39,41 @@ export function chooseTextureFormat(context: Context, variable: VariableMeta, pr
   return { pixelDatatype: PixelDatatype.HALF_FLOAT, bytesPerSample: 2, linear: true };
 }
 
-const QUIET_NAN_HALF = 0x7e00;
 let scratchHalf = new Uint16Array(0);
 
+function linearSampler(linear: boolean): Sampler {
+  return new Sampler({
+    wrapS: TextureWrap.CLAMP_TO_EDGE,
+    wrapT: TextureWrap.CLAMP_TO_EDGE,
+    wrapR: TextureWrap.CLAMP_TO_EDGE,
+    minificationFilter: linear ? TextureMinificationFilter.LINEAR : TextureMinificationFilter.NEAREST,
+    magnificationFilter: linear ? TextureMagnificationFilter.LINEAR : TextureMagnificationFilter.NEAREST,
+  });
+}
+
 /**
- * Creates a whole-level 3D texture filled with NaN (missing) so that tiles not
- * yet loaded read as missing rather than as zero wind.
+ * Creates a brick atlas (lib/field/LevelBricks.ts): slotsX × slotsY bricks of BRICK_PITCH² texels over `depth`
+ * heights, left blank (only slots the page table points at are read).
  *
- * Performance: uploads width · height · depth texels to the GPU and allocates one buffer of that size.
+ * Performance: allocates the texture on the GPU, uploads nothing.
  * @throws RuntimeError naming `label` when a side exceeds ContextLimits.maximum3DTextureSize.
  */
-export function createLevelTexture(
+export function createBrickAtlas(
   context: Context,
   format: TextureFormat,
-  width: number,
-  height: number,
+  slotsX: number,
+  slotsY: number,
   depth: number,
   label: string,
 ): Texture3D {
+  const width = slotsX * BRICK_PITCH;
+  const height = slotsY * BRICK_PITCH;
   const limit = ContextLimits.maximum3DTextureSize;
   if (width > limit || height > limit || depth > limit) {
     throw new RuntimeError(
-      `${label}: a ${width} × ${height} × ${depth} volume exceeds this GPU's maximum 3D texture size (${limit}); use a coarser level.`,
+      `${label}: a ${width} × ${height} × ${depth} brick atlas exceeds this GPU's maximum 3D texture size (${limit}); use a coarser level.`,
     );
   }
-  const count = width * height * depth;
-  const fill =
-    format.bytesPerSample === 2 ? new Uint16Array(count).fill(QUIET_NAN_HALF) : new Float32Array(count).fill(NaN);
-  const filter = format.linear ? TextureMagnificationFilter.LINEAR : TextureMagnificationFilter.NEAREST;
   return new Texture3D({
     context,
     width,
@@ -72,52 +81,61 @@ export function createLevelTexture(
     depth,
     pixelFormat: PixelFormat.RED,
     pixelDatatype: format.pixelDatatype,
-    sampler: new Sampler({
-      wrapS: TextureWrap.CLAMP_TO_EDGE,
-      wrapT: TextureWrap.CLAMP_TO_EDGE,
-      wrapR: TextureWrap.CLAMP_TO_EDGE,
-      minificationFilter: format.linear ? TextureMinificationFilter.LINEAR : TextureMinificationFilter.NEAREST,
-      magnificationFilter: filter,
-    }),
-    // Texture3D does not support flipY; rows are already south-first in the tile.
+    sampler: linearSampler(format.linear),
     flipY: false,
-    source: { width, height, depth, arrayBufferView: fill },
   });
 }
 
 /**
- * Copies one decoded tile into its place in a level texture.
+ * Copies one brick with its border (gatherBrick's BRICK_PITCH² · depth values) into slot (slotX, slotY) of an atlas.
  *
- * Performance: uploads the tile's texels; R16F reuses a module scratch buffer that grows to the largest tile.
+ * Performance: uploads the brick; R16F reuses a module scratch buffer.
  */
-export function uploadTile(
-  texture: Texture3D,
+export function uploadBrick(
+  atlas: Texture3D,
   format: TextureFormat,
-  tile: Float32Array,
-  placement: TilePlacement,
+  brick: Float32Array,
+  slotX: number,
+  slotY: number,
 ): void {
-  let view: ArrayBufferView = tile;
+  let view: ArrayBufferView = brick;
   if (format.bytesPerSample === 2) {
-    if (scratchHalf.length < tile.length) scratchHalf = new Uint16Array(tile.length);
-    view = encodeHalfFloats(tile, scratchHalf.subarray(0, tile.length));
+    if (scratchHalf.length < brick.length) scratchHalf = new Uint16Array(brick.length);
+    view = encodeHalfFloats(brick, scratchHalf.subarray(0, brick.length));
   }
-  texture.copyFrom({
-    source: { width: placement.width, height: placement.height, depth: placement.depth, arrayBufferView: view },
-    xOffset: placement.column0,
-    yOffset: placement.row0,
+  atlas.copyFrom({
+    source: { width: BRICK_PITCH, height: BRICK_PITCH, depth: atlas.depth, arrayBufferView: view },
+    xOffset: slotX * BRICK_PITCH,
+    yOffset: slotY * BRICK_PITCH,
     zOffset: 0,
   });
 }
 
+/** A page table: one RGBA32F texel per brick of a level (see LevelBricks), read with texelFetch. */
+export function createPageTable(context: Context, bricksX: number, bricksY: number, entries: Float32Array): Texture {
+  return new Texture({
+    context,
+    width: bricksX,
+    height: bricksY,
+    pixelFormat: PixelFormat.RGBA,
+    pixelDatatype: PixelDatatype.FLOAT,
+    sampler: linearSampler(false),
+    flipY: false,
+    source: { width: bricksX, height: bricksY, arrayBufferView: entries },
+  });
+}
+
+/** Uploads a page table's entries again. Performance: 16 bytes a brick. */
+export function uploadPageTable(pageTable: Texture, entries: Float32Array): void {
+  pageTable.copyFrom({ source: { width: pageTable.width, height: pageTable.height, arrayBufferView: entries } });
+}
+
 /**
- * The cell ranges of a level texture on the GPU: one RG32F texel (min, max) a cell, read with texelFetch.
- * Performance: uploads 8 bytes a cell.
+ * A cell-range atlas: one RG32F texel (min, max) per cell of each brick slot (BRICK_CELLS per brick), read with
+ * texelFetch; left blank (only slots the page table points at are read).
+ * Performance: allocates 8 bytes a cell on the GPU, uploads nothing.
  */
-export function createCellRangeTexture(
-  context: Context,
-  cells: readonly [number, number, number],
-  ranges: Float32Array,
-): Texture3D {
+export function createCellRangeTexture(context: Context, cells: readonly [number, number, number]): Texture3D {
   return new Texture3D({
     context,
     width: cells[0],
@@ -125,24 +143,17 @@ export function createCellRangeTexture(
     depth: cells[2],
     pixelFormat: PixelFormat.RG,
     pixelDatatype: PixelDatatype.FLOAT,
-    sampler: new Sampler({
-      wrapS: TextureWrap.CLAMP_TO_EDGE,
-      wrapT: TextureWrap.CLAMP_TO_EDGE,
-      wrapR: TextureWrap.CLAMP_TO_EDGE,
-      minificationFilter: TextureMinificationFilter.NEAREST,
-      magnificationFilter: TextureMagnificationFilter.NEAREST,
-    }),
+    sampler: linearSampler(false),
     flipY: false,
-    source: { width: cells[0], height: cells[1], depth: cells[2], arrayBufferView: ranges },
   });
 }
 
-/** Uploads a level's cell ranges again (after tiles widened them). Performance: 8 bytes a cell. */
-export function uploadCellRanges(texture: Texture3D, ranges: Float32Array): void {
-  texture.copyFrom({
-    source: { width: texture.width, height: texture.height, depth: texture.depth, arrayBufferView: ranges },
-    xOffset: 0,
-    yOffset: 0,
+/** Copies one brick's cell ranges (brickCellRangesInto) into slot (slotX, slotY). Performance: 8 bytes a cell. */
+export function uploadBrickRanges(atlas: Texture3D, ranges: Float32Array, slotX: number, slotY: number): void {
+  atlas.copyFrom({
+    source: { width: BRICK_CELLS[0], height: BRICK_CELLS[1], depth: atlas.depth, arrayBufferView: ranges },
+    xOffset: slotX * BRICK_CELLS[0],
+    yOffset: slotY * BRICK_CELLS[1],
     zOffset: 0,
   });
 }

@@ -15,7 +15,9 @@ import rk4Chunk from "../../glsl/particles/rk4.chunk.glsl";
 import trailFrag from "../../glsl/particles/trail.frag.glsl";
 import updateFrag from "../../glsl/particles/update.frag.glsl";
 import windChunk from "../../glsl/particles/wind.chunk.glsl";
+import bricksChunk from "../../glsl/common/bricks.chunk.glsl";
 import stormMotionChunk from "../../glsl/common/stormMotion.chunk.glsl";
+import { BRICK_COLUMNS } from "../field/brickLayout";
 import { type StormMotionUniforms } from "../shaders/stormMotionUniforms";
 import { floatDefine } from "../shaders/floatDefine";
 import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
@@ -51,6 +53,7 @@ function createUpdateProgram(context: Context, key: UpdateShaderKey) {
     fragmentShaderSource: new ShaderSource({
       defines: [
         `HEIGHT_COUNT ${key.heightCount}`,
+        `BRICK_COLUMNS ${BRICK_COLUMNS}`,
         `MAXIMUM_SPAWN_LEVELS ${PARTICLE_LIMITS.maximumLevels}`,
         `SPAWN_ATTEMPTS ${SPAWN_ATTEMPTS}`,
         // The CPU twin's constants (integrators.ts), so the GPU and the twin convert wind alike.
@@ -65,6 +68,7 @@ function createUpdateProgram(context: Context, key: UpdateShaderKey) {
       sources: [
         randomChunk,
         ...(key.stormMotion ? [stormMotionChunk] : []),
+        bricksChunk,
         windChunk,
         INTEGRATOR_CHUNKS[key.integrator],
         densityCellChunk,
@@ -103,12 +107,21 @@ export class StepParameters {
   readonly spawnHeightsM: number[] = new Array<number>(PARTICLE_LIMITS.maximumLevels).fill(0);
   spawnHeightCount = 1;
   heightsM: number[] = [0];
+  /** Each wind component's brick atlas and page table per step (glsl/common/bricks.chunk.glsl). */
   u0: Texture3D | undefined;
   u1: Texture3D | undefined;
   v0: Texture3D | undefined;
   v1: Texture3D | undefined;
   w0: Texture3D | undefined;
   w1: Texture3D | undefined;
+  uPages0: Texture | undefined;
+  uPages1: Texture | undefined;
+  vPages0: Texture | undefined;
+  vPages1: Texture | undefined;
+  wPages0: Texture | undefined;
+  wPages1: Texture | undefined;
+  /** The level's columns and rows, the space the page tables map from. */
+  readonly levelSize = new Cartesian2(1, 1);
   /** The density pass's counts per cell, and the count above which a cell sheds particles (EVEN_DENSITY). */
   density: Texture | undefined;
   /** (An even share of the counted particles per cell, the count above which a cell is crowded.) */
@@ -160,6 +173,13 @@ export class SimulationPasses {
         u_v1: tex(() => p.v1),
         u_w0: tex(() => p.w0),
         u_w1: tex(() => p.w1),
+        u_uPages0: tex(() => p.uPages0),
+        u_uPages1: tex(() => p.uPages1),
+        u_vPages0: tex(() => p.vPages0),
+        u_vPages1: tex(() => p.vPages1),
+        u_wPages0: tex(() => p.wPages0),
+        u_wPages1: tex(() => p.wPages1),
+        u_levelSize: () => p.levelSize,
         u_dtS: () => p.dtS,
         u_weight0: () => p.weight0,
         u_weightPerS: () => p.weightPerS,

@@ -315,12 +315,20 @@ export class WindParticlePrimitive {
     p.heightsM = heights as number[];
     for (let i = 0; i < opts.levels.length; i++) p.spawnHeightsM[i] = heights[opts.levels[i]];
     p.spawnHeightCount = opts.levels.length;
-    p.u0 = u.texture0;
-    p.u1 = u.texture1;
-    p.v0 = wind.v!.texture0;
-    p.v1 = wind.v!.texture1;
-    p.w0 = wind.w?.texture0;
-    p.w1 = wind.w?.texture1;
+    p.u0 = u.atlas0;
+    p.u1 = u.atlas1;
+    p.uPages0 = u.pageTable0;
+    p.uPages1 = u.pageTable1;
+    p.v0 = wind.v!.atlas0;
+    p.v1 = wind.v!.atlas1;
+    p.vPages0 = wind.v!.pageTable0;
+    p.vPages1 = wind.v!.pageTable1;
+    p.w0 = wind.w?.atlas0;
+    p.w1 = wind.w?.atlas1;
+    p.wPages0 = wind.w?.pageTable0;
+    p.wPages1 = wind.w?.pageTable1;
+    p.levelSize.x = u.size[0];
+    p.levelSize.y = u.size[1];
     stormMotionUniformsInto(u.motion, p.stormMotion);
   }
 

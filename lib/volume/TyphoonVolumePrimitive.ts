@@ -40,7 +40,6 @@ import type { RaymarchShaderKey } from "./volumeShaders";
 import { VolumeUniforms } from "./volumeUniforms";
 import { ParticleVolumeFusion } from "../fusion/ParticleVolumeFusion";
 
-const scratchSize: [number, number, number] = [1, 1, 1];
 const scratchKey: RaymarchShaderKey = {
   interpolation: "hybrid",
   silhouette: false,
@@ -378,14 +377,10 @@ export class TyphoonVolumePrimitive {
     }
     const textures = this.field.getVolumeTextures(frameState, opts.variable, frameState.time);
     if (textures === undefined) return;
-    const { texture0 } = textures;
-    scratchSize[0] = texture0.width;
-    scratchSize[1] = texture0.height;
-    scratchSize[2] = texture0.depth;
     updateLayout(
       this.layout,
       textures.bounds,
-      scratchSize,
+      textures.size,
       this.field.grid.heights,
       opts.clip,
       opts.heightExaggeration,
@@ -410,8 +405,10 @@ export class TyphoonVolumePrimitive {
       this.tableUploaded = true;
     }
     const u = this.uniforms;
-    u.volume0 = textures.texture0;
-    u.volume1 = textures.texture1;
+    u.volume0 = textures.atlas0;
+    u.volume1 = textures.atlas1;
+    u.pages0 = textures.pageTable0;
+    u.pages1 = textures.pageTable1;
     u.cellRanges0 = textures.rangeTexture0;
     u.cellRanges1 = textures.rangeTexture1;
     u.timeWeight = textures.weight;

@@ -37,8 +37,9 @@ export interface MarchSettings {
 }
 
 /**
- * What empty-space skipping reads: each step's cell ranges (lib/field/cellRanges.ts) and the table's
- * opaque-ahead index (`buildOpaqueAhead`), and the volume whose storm motion says where each step is read.
+ * What empty-space skipping reads: each step's cell ranges of the drawn level (lib/field/cellRanges.ts,
+ * `levelCellRanges`) and the table's opaque-ahead index (`buildOpaqueAhead`), and the volume whose storm motion says
+ * where each step is read. Not used where the volume has `pages` (coarser bricks drawing parts of the view).
  */
 export interface EmptySpace {
   readonly ranges0: Float32Array;
@@ -199,7 +200,12 @@ export function marchRay(
   let anchorT1 = 0;
   let anchorV1 = 0;
   let taken = 0;
-  const skip = settings.interpolation === "hybrid" ? undefined : settings.emptySpace;
+  // The twin's cells are the drawn level's: where coarser bricks draw parts of the view (volume.pages) it takes every
+  // sample instead, which gives the same image.
+  const skip =
+    settings.interpolation === "hybrid" || settings.emptySpace?.volume.pages !== undefined
+      ? undefined
+      : settings.emptySpace;
   const cells = cellGridSize(layout.size, scratchCells);
   const [nx, ny, nz] = layout.size;
   let cell0 = -1;

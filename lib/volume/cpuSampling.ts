@@ -3,10 +3,29 @@
  * its 3D textures (clamp to edge, texel centres at (i + ½)/n), in float64, each
  * step where the storm motion shifts the point to (glsl/volume/sampling.chunk.glsl).
  */
+import { BRICK_COLUMNS } from "../field/brickLayout";
 import { motionPositionsInto, type StormMotion } from "../field/stormMotion";
+
+/**
+ * Which level draws each brick of the drawn level (the GPU's page tables, lib/field/BrickPyramid.ts), and the values
+ * of each level a page uses: with it, a point reads the level its brick says, as the GPU does.
+ */
+export interface BrickPages {
+  /** The level drawing each drawn-level brick at each step (VolumeTextures.pageLevels0/1); −1: none (missing). */
+  readonly levels0: Int8Array;
+  readonly levels1: Int8Array;
+  /** The drawn level. */
+  readonly drawnLevel: number;
+  /** Each step's values of each level, by level index (a level no page uses may be absent). */
+  readonly values0: readonly (Float32Array | undefined)[];
+  readonly values1: readonly (Float32Array | undefined)[];
+  /** Each level's size in texels. */
+  readonly sizes: readonly (readonly [number, number, number])[];
+}
 
 /** One variable's level at two time steps, index = i + nx·(j + ny·k); NaN is missing. */
 export interface VolumeValues {
+  /** The drawn level's values at the earlier and the later step. */
   values0: Float32Array;
   values1: Float32Array;
   /** value = v0 + (v1 − v0) · weight (Eq. 13). */
@@ -17,6 +36,8 @@ export interface VolumeValues {
    * textures' `motion` and `bounds`). Absent or inactive: each step read at the point itself.
    */
   motion?: StormMotion;
+  /** Bricks of coarser levels drawing parts of the view; absent: the drawn level everywhere. */
+  pages?: BrickPages;
 }
 
 const scratchPositions = new Float64Array(4);
@@ -40,8 +61,8 @@ function clampIndex(i: number, n: number): number {
   return i < 0 ? 0 : i >= n ? n - 1 : i;
 }
 
-function nearestIndex(volume: VolumeValues, u: number, v: number, w: number): number {
-  const [nx, ny, nz] = volume.size;
+function nearestIndex(size: VolumeValues["size"], u: number, v: number, w: number): number {
+  const [nx, ny, nz] = size;
   const i = clampIndex(Math.floor(u * nx), nx);
   const j = clampIndex(Math.floor(v * ny), ny);
   const k = clampIndex(Math.floor(w * nz), nz);
@@ -51,8 +72,64 @@ function nearestIndex(volume: VolumeValues, u: number, v: number, w: number): nu
 /** The texel containing the point (what texelFetch of floor(uvw · size) gives), blended in time. */
 export function sampleNearest(volume: VolumeValues, u: number, v: number, w: number): number {
   const [u0, v0, u1, v1] = stepPositions(volume, u, v);
-  const a = volume.values0[nearestIndex(volume, u0, v0, w)];
-  return a + (volume.values1[nearestIndex(volume, u1, v1, w)] - a) * volume.weight;
+  const a = nearestOfStep(volume, 0, u0, v0, w);
+  return a + (nearestOfStep(volume, 1, u1, v1, w) - a) * volume.weight;
+}
+
+/**
+ * Where a step reads (u, v) of the drawn level: into `scratchRead` the values, their size and the point in their
+ * level's texture coordinates (the drawn level's own, or the coarser level its brick says, as the GPU's page table
+ * maps it); false where no brick draws it.
+ */
+function readOf(volume: VolumeValues, step: 0 | 1, u: number, v: number): boolean {
+  const r = scratchRead;
+  const pages = volume.pages;
+  r.values = step === 0 ? volume.values0 : volume.values1;
+  r.size = volume.size;
+  r.u = u;
+  r.v = v;
+  if (pages === undefined) return true;
+  const [nx, ny] = volume.size;
+  const x = Math.min(Math.max(u * nx, 0), nx);
+  const y = Math.min(Math.max(v * ny, 0), ny);
+  const across = Math.ceil(nx / BRICK_COLUMNS);
+  const px = Math.min(Math.floor(x / BRICK_COLUMNS), across - 1);
+  const py = Math.min(Math.floor(y / BRICK_COLUMNS), Math.ceil(ny / BRICK_COLUMNS) - 1);
+  const level = (step === 0 ? pages.levels0 : pages.levels1)[py * across + px];
+  if (level < 0) return false;
+  if (level === pages.drawnLevel) return true;
+  const scale = 2 ** (level - pages.drawnLevel);
+  const size = pages.sizes[level];
+  r.values = (step === 0 ? pages.values0 : pages.values1)[level]!;
+  r.size = size;
+  r.u = (x * scale) / size[0];
+  r.v = (y * scale) / size[1];
+  return true;
+}
+
+const scratchRead = {
+  values: new Float32Array(0) as Float32Array<ArrayBufferLike>,
+  size: [1, 1, 1] as readonly [number, number, number],
+  u: 0,
+  v: 0,
+};
+
+function nearestOfStep(volume: VolumeValues, step: 0 | 1, u: number, v: number, w: number): number {
+  if (volume.pages === undefined)
+    return (step === 0 ? volume.values0 : volume.values1)[nearestIndex(volume.size, u, v, w)];
+  // The GPU takes the drawn-level texel's centre to the level that draws it (glsl/volume/sampling.chunk.glsl).
+  const [nx, ny] = volume.size;
+  const cu = (Math.min(Math.max(Math.floor(u * nx), 0), nx - 1) + 0.5) / nx;
+  const cv = (Math.min(Math.max(Math.floor(v * ny), 0), ny - 1) + 0.5) / ny;
+  if (!readOf(volume, step, cu, cv)) return Number.NaN;
+  const r = scratchRead;
+  return r.values[nearestIndex(r.size, r.u, r.v, w)];
+}
+
+function trilinearOfStep(volume: VolumeValues, step: 0 | 1, u: number, v: number, w: number): number {
+  if (!readOf(volume, step, u, v)) return Number.NaN;
+  const r = scratchRead;
+  return trilinear(r.values, r.size, r.u, r.v, w);
 }
 
 /** Trilinear interpolation of one step's values at (u, v, w), with the weights of {@link sampleTrilinear}. */
@@ -90,6 +167,6 @@ function trilinear(values: Float32Array, size: VolumeValues["size"], u: number, 
  */
 export function sampleTrilinear(volume: VolumeValues, u: number, v: number, w: number): number {
   const [u0, v0, u1, v1] = stepPositions(volume, u, v);
-  const sum0 = trilinear(volume.values0, volume.size, u0, v0, w);
-  return sum0 + (trilinear(volume.values1, volume.size, u1, v1, w) - sum0) * volume.weight;
+  const sum0 = trilinearOfStep(volume, 0, u0, v0, w);
+  return sum0 + (trilinearOfStep(volume, 1, u1, v1, w) - sum0) * volume.weight;
 }

@@ -3,6 +3,7 @@
  * glsl/. Constants that mirror TypeScript (interpolation codes, table sizes, the ellipsoid) are injected here so
  * that none is typed twice; chunks are joined by Cesium's ShaderSource `sources` list, in dependency order.
  */
+import bricksChunk from "../../glsl/common/bricks.chunk.glsl";
 import depthPackingChunk from "../../glsl/common/depthPacking.chunk.glsl";
 import shellChunk from "../../glsl/common/shell.chunk.glsl";
 import stormMotionChunk from "../../glsl/common/stormMotion.chunk.glsl";
@@ -16,6 +17,7 @@ import type { Context } from "../cesium/types";
 import { ellipsoidDefines } from "../shaders/ellipsoid";
 import { FULLSCREEN_ATTRIBUTES, FULLSCREEN_VERTEX_SHADER } from "../shaders/fullscreen";
 import { ProgramCache } from "../shaders/shaderKey";
+import { BRICK_COLUMNS, BRICK_PITCH } from "../field/brickLayout";
 import { CELL_TEXELS } from "../field/cellRanges";
 import { HEIGHT_TABLE_SIZE, INTERPOLATION_CODES, TRANSFER_FUNCTION_SIZE, type InterpolationMode } from "./volumeTypes";
 
@@ -57,6 +59,8 @@ export function raymarchDefines(key: RaymarchShaderKey): string[] {
     `INTERPOLATION ${defineName(key.interpolation)}`,
     `HEIGHT_TABLE_SIZE ${HEIGHT_TABLE_SIZE}`,
     `TRANSFER_FUNCTION_SIZE ${TRANSFER_FUNCTION_SIZE}`,
+    `BRICK_COLUMNS ${BRICK_COLUMNS}`,
+    `BRICK_PITCH ${BRICK_PITCH}`,
     ...ellipsoidDefines(),
   );
   if (key.silhouette) defines.push("SILHOUETTE");
@@ -75,7 +79,7 @@ function raymarchSources(key: RaymarchShaderKey): string[] {
   const fusion = key.fusion === "off" ? [] : [depthPackingChunk, fusionChunk];
   const motion = key.stormMotion ? [stormMotionChunk] : [];
   const emptySpace = key.emptySpace ? [emptySpaceChunk] : [];
-  return [shellChunk, ...motion, samplingChunk, ...emptySpace, ...fusion, raymarchFragment];
+  return [shellChunk, ...motion, bricksChunk, samplingChunk, ...emptySpace, ...fusion, raymarchFragment];
 }
 
 /**

@@ -17,8 +17,11 @@ import { stormMotionUniformsInto, type StormMotionUniforms } from "../shaders/st
 
 /** Uniform values of both passes, refreshed in place each frame. */
 export class VolumeUniforms {
+  /** Each step's brick atlas and page table (glsl/common/bricks.chunk.glsl). */
   volume0: Texture3D | undefined;
   volume1: Texture3D | undefined;
+  pages0: Texture | undefined;
+  pages1: Texture | undefined;
   /** Each step's cell ranges and the table's opaque-ahead index, for empty-space skipping. */
   cellRanges0: Texture3D | undefined;
   cellRanges1: Texture3D | undefined;
@@ -74,6 +77,8 @@ export class VolumeUniforms {
   readonly raymarchMap: Record<string, () => unknown> = {
     u_volume0: () => this.volume0,
     u_volume1: () => this.volume1,
+    u_pages0: () => this.pages0,
+    u_pages1: () => this.pages1,
     u_timeWeight: () => this.timeWeight,
     u_stormMotion: () => this.stormMotion.motion,
     u_stormMotionMetric: () => this.stormMotion.metric,

@@ -103,6 +103,21 @@ export function writeAnalyticTileSet(outDir, { grid, times, variables, readSlab,
   });
 }
 
+/**
+ * A grid on height levels (metres), as the analytic tile sets use.
+ * @param {{ start: number, step: number, count: number }} longitude
+ * @param {{ start: number, step: number, count: number }} latitude
+ * @param {number[]} heights
+ */
+function heightGrid(longitude, latitude, heights) {
+  return {
+    longitude,
+    latitude,
+    heights,
+    vertical: { name: "height", units: "m", values: heights, heightSource: "height" },
+  };
+}
+
 const SLAB_WORK = path.join(REPO_ROOT, ".tmp/render-fusion");
 /** The URL path of the slab's manifest under the test server. */
 export const SLAB_MANIFEST_URL = "/.tmp/render-fusion/slab/manifest.json";
@@ -130,12 +145,7 @@ export async function writeUniformWindTiles(outDir, longitude) {
   /** @type {Record<string, number>} */
   const values = { u: 20, v: 0, speed: 20 };
   await writeAnalyticTileSet(outDir, {
-    grid: {
-      longitude,
-      latitude,
-      heights,
-      vertical: { name: "height", units: "m", values: heights, heightSource: "height" },
-    },
+    grid: heightGrid(longitude, latitude, heights),
     times: ["2017-08-22T00:00:00Z", "2017-08-22T06:00:00Z"],
     variables: [
       { name: "u", units: "m s-1", role: "u" },
@@ -167,4 +177,44 @@ export async function writeFlowTileSets(flows, workDir) {
       track: trackOf(flow),
     });
   }
+}
+
+/**
+ * A field built to expose brick edges (lib/field/brickLayout.ts): 0.5° cells, 300 × 140 columns from 60° E, 30° S
+ * (two levels: 5 × 3 bricks of 64 columns at the finest, 3 × 2 at level 0), six levels from 0 to 10 km, two times
+ * 3 h apart. Speed ramps up across each finest brick (0.4 m/s a column, 0.3 a row) and drops back at its edges, with
+ * 20 m/s more in every other brick column: a sharp front at every brick edge of both levels, which a read across an
+ * edge without the right border blurs or shifts. The later step is 6 m/s faster. Written once; returns the manifest's
+ * URL path.
+ */
+export async function makeBrickEdgeTiles() {
+  const name = "brick-edges";
+  const outDir = path.join(REPO_ROOT, ".tmp/render-volume", name, "tiles");
+  if (existsSync(path.join(outDir, "manifest.json"))) return manifestPath(name);
+  rmSync(outDir, { recursive: true, force: true });
+  mkdirSync(path.dirname(outDir), { recursive: true });
+  const longitude = { start: 60, step: 0.5, count: 300 };
+  const latitude = { start: -30, step: 0.5, count: 140 };
+  const heights = [0, 2000, 4000, 6000, 8000, 10000];
+  const columns = 64;
+  const speedAt = (
+    /** @type {number} */ x,
+    /** @type {number} */ y,
+    /** @type {number} */ z,
+    /** @type {number} */ t,
+  ) => 4 + 0.4 * (x % columns) + 0.3 * (y % columns) + (Math.floor(x / columns) % 2) * 20 - z + 6 * t;
+  await writeAnalyticTileSet(outDir, {
+    grid: heightGrid(longitude, latitude, heights),
+    times: ["2017-08-23T03:00:00Z", "2017-08-23T06:00:00Z"],
+    variables: [{ name: "speed", units: "m s-1", role: "speed" }],
+    readSlab: async (_variable, t) => {
+      const slab = new Float32Array(longitude.count * latitude.count * heights.length);
+      for (let z = 0; z < heights.length; z++)
+        for (let y = 0; y < latitude.count; y++)
+          for (let x = 0; x < longitude.count; x++)
+            slab[x + longitude.count * (y + latitude.count * z)] = speedAt(x, y, z, t);
+      return slab;
+    },
+  });
+  return manifestPath(name);
 }

@@ -104,7 +104,7 @@ export async function runVolumeBaseline(spec) {
   const volume = scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.base }));
   const textures = await waitForVolume(viewer, field, volume.variable);
   if (textures.weight !== 0) throw new Error(`bench time ${spec.time} must be one of the field's time steps`);
-  const size = [textures.texture0.width, textures.texture0.height, textures.texture0.depth];
+  const size = [...textures.size];
   const values = await field.loadVolume(volume.variable, textures.timeIndex0, textures.level);
   const heights = field.grid.heights;
   const render = () => viewer.render();

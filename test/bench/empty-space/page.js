@@ -5,7 +5,7 @@
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas, waitForVolume } from "/test/support/page/viewer.js";
-import { forEveryPixelRay, layoutOf, marchSettingsOf } from "/test/support/page/cpu-twin.js";
+import { forEveryPixelRay, layoutOf, marchSettingsOf, volumeValuesOf } from "/test/support/page/cpu-twin.js";
 import { createFrameTimer, median, overEmpty, rendererName } from "/test/bench/shared/frame-timer.js";
 import { rmse } from "/test/bench/shared/image-metrics.js";
 
@@ -22,15 +22,18 @@ export async function runEmptySpace(spec) {
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
   const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.base }));
   const textures = await waitForVolume(viewer, field, volume.variable);
-  const size = [textures.texture0.width, textures.texture0.height, textures.texture0.depth];
-  const values0 = await field.loadVolume(volume.variable, textures.timeIndex0, textures.level);
-  const values1 = await field.loadVolume(volume.variable, textures.timeIndex1, textures.level);
+  const size = [...textures.size];
+  const { values0, values1, pages } = await volumeValuesOf(field, volume.variable, textures);
+  // The cell ranges the GPU's bricks hold (R16F rounding slack included), for the twin's skipping.
+  const slack = 2 ** -11;
+  const ranges0 = CesiumTyphoon.levelCellRanges(values0, size, slack);
+  const ranges1 = CesiumTyphoon.levelCellRanges(values1, size, slack);
   const motion = CesiumTyphoon.motionInTextureUnitsInto(
     textures.motion,
     textures.bounds,
     CesiumTyphoon.createStormMotion(),
   );
-  const values = { values0, values1, weight: textures.weight, size, motion };
+  const values = { values0, values1, weight: textures.weight, size, motion, pages };
   const source = CesiumTyphoon.volumeSource(values);
   const layout = layoutOf(viewer, field, volume, textures);
   const render = () => viewer.render();
@@ -48,8 +51,8 @@ export async function runEmptySpace(spec) {
     const settings = marchSettingsOf(volume, {
       emptySpace: skip
         ? {
-            ranges0: textures.ranges0,
-            ranges1: textures.ranges1,
+            ranges0,
+            ranges1,
             opaqueAhead: CesiumTyphoon.buildOpaqueAhead(volume.transferFunctionTable, new Uint16Array(256)),
             volume: values,
           }

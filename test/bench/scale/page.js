@@ -1,12 +1,30 @@
 // Browser side of the scale benchmark: the volume and 4,096 particles over one tile set, seen from one camera,
-// until the field holds steady; then the frame cost, the field's resident bytes, the level of detail it chose and
-// the size of the 3D texture it drew from.
+// until the field holds steady; then the frame cost, the field's resident bytes and bricks, the level drawn at the
+// storm and the samples the volume takes per frame (the CPU twin, on every 4th pixel of every 4th row).
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, waitForVolume } from "/test/support/page/viewer.js";
 import { createFrameTimer } from "/test/bench/shared/frame-timer.js";
+import { forEveryPixelRay, layoutOf, marchSettingsOf, volumeValuesOf } from "/test/support/page/cpu-twin.js";
 
-/** @param {{ manifest: string, width: number, height: number, time: string, camera: object, repeats: number }} spec */
+/** The level drawing the point (degrees) at each step's page table, or -1. */
+function levelAt(textures, longitudeDeg, latitudeDeg) {
+  const { bounds, size } = textures;
+  const width = bounds.east - bounds.west;
+  const x = ((((longitudeDeg - bounds.west) % 360) + 360) % 360) / width;
+  const y = (latitudeDeg - bounds.south) / (bounds.north - bounds.south);
+  if (!(x >= 0 && x <= 1 && y >= 0 && y <= 1)) return -1;
+  const columns = CesiumTyphoon.BRICK_COLUMNS;
+  const across = Math.ceil(size[0] / columns);
+  const px = Math.min(Math.floor((x * size[0]) / columns), across - 1);
+  const py = Math.min(Math.floor((y * size[1]) / columns), Math.ceil(size[1] / columns) - 1);
+  return textures.pageLevels0[py * across + px];
+}
+
+/**
+ * @param {{ manifest: string, width: number, height: number, time: string, camera: object, repeats: number,
+ *   storm: [number, number] }} spec
+ */
 export async function runScaleView(spec) {
   const viewer = bareViewer(spec.width, spec.height);
   viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(spec.time);
@@ -16,7 +34,7 @@ export async function runScaleView(spec) {
   const render = () => viewer.render();
   const empty = await timer.median(render, spec.repeats);
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
-  viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, valueRange: [0, 50] }));
+  const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, valueRange: [0, 50] }));
   viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 4096 }));
   await waitForVolume(viewer, field, "speed");
   // Steady: the same resident bytes for five frames in a row (tiles of the view stream in over frames).
@@ -30,14 +48,30 @@ export async function runScaleView(spec) {
   }
   const frame = await timer.median(render, spec.repeats);
   const textures = field.getVolumeTextures(viewer.scene.frameState, "speed", viewer.clock.currentTime);
+  const levels = [...new Set(textures.pageLevels0)].filter((l) => l >= 0).sort();
   const result = {
     levels: field.manifest.tiles.levels.length,
-    level: textures.level,
-    texture: [textures.texture0.width, textures.texture0.height, textures.texture0.depth],
+    drawnLevel: textures.level,
+    levelsDrawn: levels,
+    levelAtStorm: levelAt(textures, spec.storm[0], spec.storm[1]),
+    finestSize: [field.grid.longitude.count, field.grid.latitude.count, field.grid.heights.length],
     residentBytes: field.residentBytes,
+    bricks: field.bricks,
     frameMs: frame.wallMs - empty.wallMs,
     glError: gl.getError(),
   };
+  // Samples per frame from the CPU twin on every 4th pixel of every 4th row, times 16.
+  const { values0, values1, pages } = await volumeValuesOf(field, volume.variable, textures);
+  const values = { values0, values1, weight: textures.weight, size: [...textures.size], pages };
+  const source = CesiumTyphoon.volumeSource(values);
+  const layout = layoutOf(viewer, field, volume, textures);
+  const settings = marchSettingsOf(volume);
+  const pixel = new Float64Array(4);
+  let samples = 0;
+  forEveryPixelRay(viewer.camera, spec.width, spec.height, 4, (_x, _y, ray) => {
+    samples += CesiumTyphoon.marchRay(ray, layout, source, settings, pixel);
+  });
+  result.samplesPerFrame = samples * 16;
   field.destroy();
   viewer.destroy();
   return result;

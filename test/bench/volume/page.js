@@ -28,7 +28,7 @@ function jitterOffset(x, y, height) {
  * level the GPU draws: returns config → Float64Array per study ray (NaN where the ray misses the volume).
  */
 async function peakSampler(viewer, field, volume, textures, spec) {
-  const size = [textures.texture0.width, textures.texture0.height, textures.texture0.depth];
+  const size = [...textures.size];
   const values0 = await field.loadVolume(volume.variable, textures.timeIndex0, textures.level);
   const values1 = await field.loadVolume(volume.variable, textures.timeIndex1, textures.level);
   const source = CesiumTyphoon.volumeSource({ values0, values1, weight: textures.weight, size });

@@ -31,7 +31,7 @@ afterAll(async () => {
   rmSync(WORK, { recursive: true, force: true });
 });
 
-test("the bracketing time steps reach the GPU as 3D textures holding the tile values, and destroy() frees them", async () => {
+test("the bracketing time steps reach the GPU as bricks holding the tile values, and destroy() frees them", async () => {
   const manifest = await readManifest(TILES);
   const finest = manifest.tiles.levels.length - 1;
   const { values, width, height, depth } = await readTile(TILES, "speed", 2, { level: finest, x: 0, y: 0 });
@@ -78,26 +78,45 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
       viewer.render();
       reloaded.back = field.tilesLoaded;
       const gl = viewer.scene.context._gl;
-      const texture1 = textures.texture1;
-      // Read every slice of the later step (06:00, time index 2) back through a framebuffer layer.
+      // Read the later step (06:00, time index 2) back: every slice of its brick atlas and its page table through a
+      // framebuffer, then each level texel from the brick the page table points at.
+      const atlas = textures.atlas1;
+      const [nx, ny, nz] = textures.size;
       const framebuffer = gl.createFramebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-      const texels = [];
-      const rgba = new Float32Array(texture1.width * texture1.height * 4);
-      for (let k = 0; k < texture1.depth; k++) {
-        gl.framebufferTextureLayer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, texture1._texture, 0, k);
-        gl.readPixels(0, 0, texture1.width, texture1.height, gl.RGBA, gl.FLOAT, rgba);
-        for (let i = 0; i < texture1.width * texture1.height; i++) texels.push(rgba[4 * i]);
+      const pageTable = textures.pageTable1;
+      const pages = new Float32Array(pageTable.width * pageTable.height * 4);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, pageTable._texture, 0);
+      gl.readPixels(0, 0, pageTable.width, pageTable.height, gl.RGBA, gl.FLOAT, pages);
+      const slices = [];
+      for (let k = 0; k < atlas.depth; k++) {
+        const rgba = new Float32Array(atlas.width * atlas.height * 4);
+        gl.framebufferTextureLayer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, atlas._texture, 0, k);
+        gl.readPixels(0, 0, atlas.width, atlas.height, gl.RGBA, gl.FLOAT, rgba);
+        slices.push(rgba);
       }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.deleteFramebuffer(framebuffer);
-      const webglTexture = texture1._texture;
+      const columns = CesiumTyphoon.BRICK_COLUMNS;
+      const texels = [];
+      let missingBricks = 0;
+      for (let k = 0; k < nz; k++) {
+        for (let j = 0; j < ny; j++) {
+          for (let i = 0; i < nx; i++) {
+            const page = 4 * (Math.floor(i / columns) + pageTable.width * Math.floor(j / columns));
+            if (pages[page + 2] !== 1) missingBricks++;
+            texels.push(slices[k][4 * (i + pages[page] + atlas.width * (j + pages[page + 1]))]);
+          }
+        }
+      }
+      const webglTexture = atlas._texture;
       const summary = {
         weight: textures.weight,
         timeIndex0: textures.timeIndex0,
         timeIndex1: textures.timeIndex1,
         level: textures.level,
-        size: [texture1.width, texture1.height, texture1.depth],
+        size: [nx, ny, nz],
+        missingBricks,
         expectedSize: size,
         texels,
         glError: gl.getError(),
@@ -136,6 +155,7 @@ test("the bracketing time steps reach the GPU as 3D textures holding the tile va
   expect(result.reloaded.timeIndex0).toBe(0);
   expect(result.reloaded.back).toBe(true);
   expect(result.size).toEqual(result.expectedSize);
+  expect(result.missingBricks).toBe(0);
   // R16F keeps 11 significant bits: allow the tile error plus half-float rounding.
   const tileError = manifest.variables.speed.maxError;
   let worst = 0;

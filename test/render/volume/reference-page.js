@@ -5,7 +5,7 @@
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas, sceneModeOptions, waitForVolume } from "/test/support/page/viewer.js";
-import { layoutOf, marchSettingsOf, pixelRays } from "/test/support/page/cpu-twin.js";
+import { layoutOf, marchSettingsOf, pixelRays, volumeValuesOf } from "/test/support/page/cpu-twin.js";
 
 /** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
 function compare(gpu, cpu) {
@@ -49,10 +49,10 @@ export async function runReference(spec) {
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest, spec.field);
   const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.volume }));
   const textures = await waitForVolume(viewer, field, volume.variable);
-  const { level, timeIndex0, timeIndex1, weight } = textures;
-  const size = [textures.texture0.width, textures.texture0.height, textures.texture0.depth];
-  const values0 = await field.loadVolume(volume.variable, timeIndex0, level);
-  const values1 = await field.loadVolume(volume.variable, timeIndex1, level);
+  const { level, weight } = textures;
+  const size = [...textures.size];
+  // Copied now: the page tables follow the view, and the twin must read the ones this frame drew.
+  const { values0, values1, pages, levelsUsed } = await volumeValuesOf(field, volume.variable, textures);
   const layout = layoutOf(viewer, field, volume, textures);
   // The pair's storm motion in the level texture's coordinates ("motion" blending; inactive: linear).
   const motion = CesiumTyphoon.motionInTextureUnitsInto(
@@ -86,7 +86,7 @@ export async function runReference(spec) {
       spec.height,
       rayAt,
       layout,
-      { values0, values1, weight, size, motion },
+      { values0, values1, weight, size, motion, pages },
       settings,
       geometryOf(layout),
     );
@@ -95,8 +95,8 @@ export async function runReference(spec) {
     // right time blended the other way ("linear" for a motion-blended image, "motion" for a linear one).
     const controlMotion = spec.controlBlending === "motion" ? motionOf(field, textures) : undefined;
     const controlValues = spec.controlBlending
-      ? { values0, values1, weight, size, motion: controlMotion }
-      : { values0, values1, weight: spec.controlClip ? weight : 0, size, motion };
+      ? { values0, values1, weight, size, motion: controlMotion, pages }
+      : { values0, values1, weight: spec.controlClip ? weight : 0, size, motion, pages };
     const control = CesiumTyphoon.renderReferenceImage(
       spec.width,
       spec.height,
@@ -117,7 +117,9 @@ export async function runReference(spec) {
     modeDifference[mode] = compare(images[mode], other).mean;
   }
   const glError = scene.context._gl.getError();
+  // The level drawn and its bricks across and up (brick edges the rays cross).
+  const bricks = size.slice(0, 2).map((n) => Math.ceil(n / CesiumTyphoon.BRICK_COLUMNS));
   viewer.destroy();
   field.destroy();
-  return { results, modeDifference, weight, level, size, glError, motionActive };
+  return { results, modeDifference, weight, level, levelsUsed, size, bricks, glError, motionActive };
 }

@@ -2,7 +2,7 @@
 // float64, same geometry, transfer function and compositing) for the same
 // camera, in every interpolation mode, between two time steps (weight 1/3), in 3D and on the 2D / Columbus view map.
 import { openHarness } from "../../support/harness.js";
-import { makeSampleTiles } from "../../support/tiles.js";
+import { makeBrickEdgeTiles, makeSampleTiles } from "../../support/tiles.js";
 
 /**
  * Allowed per-pixel RGB error (0–255) per mode: the mean over the image, the share of pixels off by more than 8, and
@@ -28,6 +28,7 @@ beforeAll(async () => {
   manifests.antimeridian = await makeSampleTiles("antimeridian", { bbox: "165,5,195,30" });
   // Far north, where the map's stretch is twofold: the opacity per metre must undo it step by step.
   manifests.north = await makeSampleTiles("north", { bbox: "100,50,140,70" });
+  manifests.bricks = await makeBrickEdgeTiles();
   harness = await openHarness();
 });
 afterAll(async () => {
@@ -133,6 +134,46 @@ describe.each([
     { north: 58 },
     { sceneMode: "columbus", mapProjection: "web-mercator" },
   ],
+  // Brick edges (lib/field/brickLayout.ts), on a field with a sharp front at each: reads across them must be
+  // seamless at every level. A screen-space error of 2 px brings the finest level at this small canvas; the default
+  // brings level 0. The views look along the edges at 91.75° E and 1.75° N (finest level) and 123.75° E (level 0);
+  // the box is clipped around them, so that no ray runs to the limb of this 150°-wide domain.
+  [
+    "across brick edges at the finest level",
+    "bricks",
+    { longitude: 92, latitude: -12, height: 1.5e6, heading: 0, pitch: -50 },
+    { clip: { west: 80, east: 104, south: -25, north: 8 } },
+    undefined,
+    { field: { maximumScreenSpaceError: 2 }, level: 1, levelsUsed: [0, 1] },
+  ],
+  [
+    "across brick edges at level 0",
+    "bricks",
+    { longitude: 123.75, latitude: -8, height: 2.5e6, heading: 0, pitch: -50 },
+    { clip: { west: 110, east: 138, south: -25, north: 12 } },
+    undefined,
+    { level: 0 },
+  ],
+  // Near bricks at the finest level, far ones at level 0, side by side across the level-0 brick edge at 123.75° E
+  // (each level-0 brick is 64°: the near one is refined, the far one is not): reads through a coarser brick, and
+  // across the edge between levels, match the twin reading the level each brick's page says, the GPU skipping empty
+  // space in the bricks of both levels. A page table read without its level's scale fails it (mean 25).
+  [
+    "near bricks fine, far bricks coarse",
+    "bricks",
+    { longitude: 117, latitude: -10, height: 0.7e6, heading: 90, pitch: -50 },
+    {
+      clip: { west: 110, east: 135, south: -25, north: 5 },
+      // Clear below 20 m/s: the fronts stand out, and empty-space skipping reads the coarser bricks' cells too.
+      opacityStops: [
+        { position: 0, opacity: 0 },
+        { position: 0.5, opacity: 0 },
+        { position: 1, opacity: 0.5 },
+      ],
+    },
+    undefined,
+    { field: { maximumScreenSpaceError: 12 }, level: 1, levelsUsed: [0, 1] },
+  ],
 ])("GPU matches the CPU reference: %s", (name, tiles, camera, extra, controlClip, setting) => {
   let result;
   beforeAll(async () => {
@@ -153,6 +194,12 @@ describe.each([
     expect(result.problems).toEqual([]);
     expect(result.glError).toBe(0);
     expect(result.weight).toBeCloseTo(1 / 3, 6);
+    if (setting?.level !== undefined) {
+      console.log(`${name}: drawn level ${result.level}, levels drawn ${result.levelsUsed.join(", ")}`);
+      expect(result.level).toBe(setting.level);
+      expect(result.bricks[0] * result.bricks[1]).toBeGreaterThan(4);
+      expect(result.levelsUsed).toEqual(setting.levelsUsed ?? [setting.level]);
+    }
   });
 
   test("the modes are different shader paths: nearest and hybrid images differ from trilinear's", () => {

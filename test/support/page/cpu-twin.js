@@ -13,7 +13,7 @@ export function layoutOf(viewer, field, volume, textures, clip = volume.clip) {
   CesiumTyphoon.updateLayout(
     layout,
     textures.bounds,
-    [textures.texture0.width, textures.texture0.height, textures.texture0.depth],
+    [...textures.size],
     field.grid.heights,
     clip,
     volume.heightExaggeration,
@@ -61,4 +61,31 @@ export function forEveryPixelRay(camera, width, height, every, visit) {
       visit(x, y, ray);
     }
   }
+}
+
+/**
+ * The values the CPU twin reads for `textures` (field.getVolumeTextures): both steps of the drawn level and, where
+ * the page tables draw bricks of coarser levels, those levels too (`pages`, as CesiumTyphoon.BrickPages), loaded
+ * from the field's tiles. `pages` is absent when the drawn level draws every brick.
+ */
+export async function volumeValuesOf(field, variable, textures) {
+  const { level, timeIndex0, timeIndex1 } = textures;
+  const values0 = await field.loadVolume(variable, timeIndex0, level);
+  const values1 = await field.loadVolume(variable, timeIndex1, level);
+  const used = new Set([...textures.pageLevels0, ...textures.pageLevels1].filter((l) => l >= 0 && l !== level));
+  if (used.size === 0) return { values0, values1, pages: undefined, levelsUsed: [level] };
+  const levels = field.manifest.tiles.levels;
+  const pages = {
+    levels0: Int8Array.from(textures.pageLevels0),
+    levels1: Int8Array.from(textures.pageLevels1),
+    drawnLevel: level,
+    values0: [],
+    values1: [],
+    sizes: levels.map((l) => [l.longitude.count, l.latitude.count, field.grid.heights.length]),
+  };
+  for (const l of used) {
+    pages.values0[l] = await field.loadVolume(variable, timeIndex0, l);
+    pages.values1[l] = await field.loadVolume(variable, timeIndex1, l);
+  }
+  return { values0, values1, pages, levelsUsed: [...used, level].sort() };
 }

@@ -29,6 +29,22 @@ describe("LruCache", () => {
     expect(cache.bytes).toBe(0);
   });
 
+  test("an entry that grows counts its new size and evicts others, never itself", () => {
+    const evicted: string[] = [];
+    const cache = new LruCache<string, number>(10, (key) => evicted.push(key));
+    cache.set("old", 1, 4);
+    cache.set("growing", 2, 4);
+    cache.setBytes("growing", 9);
+    expect(evicted).toEqual(["old"]);
+    expect(cache.bytes).toBe(9);
+    cache.setBytes("growing", 12);
+    expect(cache.has("growing")).toBe(true);
+    expect(cache.bytes).toBe(12);
+    cache.setBytes("absent", 5);
+    expect(cache.bytes).toBe(12);
+    expect(() => cache.setBytes("growing", -1)).toThrow("LruCache.setBytes: bytes must be a number ≥ 0, got -1.");
+  });
+
   test("replacing a key frees the old value", () => {
     const evicted: number[] = [];
     const cache = new LruCache<number, number>(100, (_key, value) => evicted.push(value));

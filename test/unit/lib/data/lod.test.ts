@@ -1,10 +1,4 @@
-import {
-  fitLevelToBudget,
-  levelVolumeBytes,
-  METRES_PER_DEGREE,
-  selectLevel,
-  tilesInRectangle,
-} from "../../../../lib/data/lod";
+import { METRES_PER_DEGREE, selectLevel, tilesInRectangle } from "../../../../lib/data/lod";
 import { parseManifest } from "../../../../lib/data/manifest";
 import type { LevelMeta } from "../../../../lib/data/manifestTypes";
 import { globalManifestJson } from "../support/tileSet";
@@ -30,18 +24,6 @@ describe("selectLevel", () => {
 
   test("refuses a non-positive metresPerPixel", () => {
     expect(() => selectLevel(manifest, 0, 16)).toThrow("selectLevel: metresPerPixel must be a number > 0, got 0.");
-  });
-});
-
-describe("fitLevelToBudget", () => {
-  const manifest = globalManifest();
-  test("goes coarser until the volumes fit the budget and the texture size", () => {
-    const finestBytes = levelVolumeBytes(manifest, 3, 2);
-    expect(finestBytes).toBe(1440 * 721 * 3 * 2);
-    expect(fitLevelToBudget(manifest, 3, 2, 4, 4 * finestBytes, 2048)).toBe(3);
-    expect(fitLevelToBudget(manifest, 3, 2, 4, 4 * finestBytes - 1, 2048)).toBe(2);
-    expect(fitLevelToBudget(manifest, 3, 2, 4, 1e12, 1024)).toBe(2);
-    expect(fitLevelToBudget(manifest, 3, 2, 4, 10, 2048)).toBeUndefined();
   });
 });
 

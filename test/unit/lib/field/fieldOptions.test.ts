@@ -13,7 +13,7 @@ test("FIELD_DEFAULTS is read off FIELD_OPTIONS and an empty options object resol
   expect(FIELD_DEFAULTS).toMatchObject({
     gpuMemoryBudgetBytes: 256 * 1024 * 1024,
     timeMode: "clamp",
-    residentVolumeCount: 4,
+    pyramidsPerVariable: 4,
   });
   expect(resolveFieldOptions({ tileTimeoutMs: 5, fetch: async () => ({}) as never })).toMatchObject({
     tileTimeoutMs: 5,

@@ -139,7 +139,7 @@ test("options past the GPU's texture size draw nothing, throw nothing, and are r
     // that once, and update() still throws nothing.
     expect(() => particles.update(frameState(context))).not.toThrow();
     expect(errors.slice(2)).toEqual([expect.objectContaining({ kind: "gpu-limit", primitive: "TyphoonField" })]);
-    expect(errors[2].message).toMatch(/even level 0 of this tile set does not fit/);
+    expect(errors[2].message).toMatch(/even level 0's bricks in view do not fit/);
   } finally {
     limits._maximumTextureSize = saved;
   }
