@@ -20,11 +20,14 @@ const HALF_FLOAT_SLACK = 2 ** -11;
 let scratchBrick = new Float32Array(0);
 let scratchRanges = new Float32Array(0);
 
-/** Bricks an atlas of `count` slots holds along x and y, within the GPU's 3D texture size. */
+/**
+ * Bricks an atlas of `count` slots holds along x and y: in as few rows as the GPU's 3D texture size allows, the rows
+ * as even as they can be, so that at most a row's worth of slots less one goes unused.
+ */
 function slotGrid(count: number): [number, number] {
   const perSide = Math.floor(ContextLimits.maximum3DTextureSize / BRICK_PITCH);
-  const slotsX = Math.max(1, Math.min(count, perSide));
-  return [slotsX, Math.ceil(count / slotsX)];
+  const rows = Math.max(1, Math.ceil(count / perSide));
+  return [Math.max(1, Math.ceil(count / rows)), rows];
 }
 
 /** The most bricks one atlas can hold on this GPU. */
@@ -35,9 +38,13 @@ export function maximumAtlasBricks(): number {
 
 const updateResult = { complete: false, covered: false };
 
-function nextPowerOfTwo(n: number): number {
-  return 2 ** Math.ceil(Math.log2(Math.max(1, n)));
+/** Slots an atlas is made with for `count` bricks: a quarter more, for the view's next steps without a reallocation. */
+function capacityFor(count: number): number {
+  return Math.min(Math.max(1, Math.ceil(count * 1.25)), maximumAtlasBricks());
 }
+
+/** Frames in a row a view must need much less than the atlas holds before it is made smaller. */
+const SHRINK_AFTER_FRAMES = 30;
 
 /** GPU bytes of an atlas of `count` slots over `depth` heights: the values and their cell ranges (8 bytes a cell). */
 function atlasBytes(count: number, depth: number, bytesPerSample: number): number {
@@ -53,8 +60,9 @@ function atlasBytes(count: number, depth: number, bytesPerSample: number): numbe
  * ancestors), each brick's cell ranges for empty-space skipping in a parallel atlas, and a page table over the drawn
  * level's bricks saying, for each, which brick draws it: itself, or while it loads the nearest ancestor on the GPU.
  *
- * The atlas grows (by powers of two) to hold what a frame needs and shrinks when a frame needs a quarter of it; a
- * brick needed anew takes the slot of the brick needed least recently, never one needed in the same frame.
+ * The atlas grows to hold what a frame needs (with a quarter more) and shrinks when the view has needed under half of
+ * it for 30 frames; a brick needed anew takes the slot of the brick needed least recently, never one needed in the
+ * same frame.
  *
  * Page table texel of drawn-level brick (px, py), RGBA32F: (x, y, s, 1) such that a drawn-level texel position t
  * reads the atlas at t · s + (x, y), s = 2^−(drawn − level) for a brick of a coarser level; w 0 where no brick
@@ -76,6 +84,8 @@ export class BrickPyramid {
   private brickOfSlot = new Int32Array(0);
   private slotNeeded = new Float64Array(0);
   private readonly depth: number;
+  /** Updates in a row that needed under half the atlas. */
+  private smallFrames = 0;
 
   constructor(
     private readonly context: Context,
@@ -101,7 +111,7 @@ export class BrickPyramid {
   /** GPU bytes a pyramid holds while `count` bricks are needed: the atlases and the page table. */
   static bytesFor(count: number, grids: readonly BrickGrid[], depth: number, bytesPerSample: number): number {
     const finest = grids[grids.length - 1];
-    const capacity = Math.min(nextPowerOfTwo(count), maximumAtlasBricks());
+    const capacity = capacityFor(count);
     return atlasBytes(capacity, depth, bytesPerSample) + 16 * finest.tilesX * finest.tilesY;
   }
 
@@ -140,7 +150,13 @@ export class BrickPyramid {
     sourceOf: (level: number) => BrickSource,
   ): { complete: boolean; covered: boolean } {
     const capacity = this.capacity;
-    if (count > capacity || (count <= capacity / 4 && capacity > 1)) this.resize(nextPowerOfTwo(count));
+    // Grown at once when too small; shrunk when the view has needed under half of it for a while (a brief spike,
+    // such as a frame without a view rectangle, does not keep its memory).
+    this.smallFrames = capacityFor(count) * 2 <= capacity ? this.smallFrames + 1 : 0;
+    if (count > capacity || this.smallFrames > SHRINK_AFTER_FRAMES) {
+      this.resize(capacityFor(count));
+      this.smallFrames = 0;
+    }
     let complete = true;
     for (let level = 0; level < this.grids.length; level++) {
       const levelMarks = marks[level];

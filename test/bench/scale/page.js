@@ -23,7 +23,7 @@ function levelAt(textures, longitudeDeg, latitudeDeg) {
 
 /**
  * @param {{ manifest: string, width: number, height: number, time: string, camera: object, repeats: number,
- *   storm: [number, number] }} spec
+ *   storm: [number, number], maximumScreenSpaceError: number }} spec
  */
 export async function runScaleView(spec) {
   const viewer = bareViewer(spec.width, spec.height);
@@ -33,13 +33,16 @@ export async function runScaleView(spec) {
   const timer = createFrameTimer(gl);
   const render = () => viewer.render();
   const empty = await timer.median(render, spec.repeats);
-  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
+  const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest, {
+    maximumScreenSpaceError: spec.maximumScreenSpaceError,
+  });
   const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, valueRange: [0, 50] }));
   viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 4096 }));
   await waitForVolume(viewer, field, "speed");
-  // Steady: the same resident bytes for five frames in a row (tiles of the view stream in over frames).
+  // Steady: the same resident bytes for 40 frames in a row (tiles of the view stream in over frames, and an atlas
+  // larger than the view needs shrinks after 30).
   let last = -1;
-  for (let steady = 0, i = 0; steady < 5 && i < 400; i++) {
+  for (let steady = 0, i = 0; steady < 40 && i < 600; i++) {
     viewer.render();
     await new Promise((resolve) => setTimeout(resolve, 20));
     const bytes = field.residentBytes.gpu + field.residentBytes.cpu;

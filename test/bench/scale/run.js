@@ -23,6 +23,11 @@ const VIEWS = [
   { name: "across the antimeridian", camera: { longitude: 180, latitude: 15, height: 3_000_000, pitch: -50 } },
   { name: "from 20,000 km", camera: { longitude: 116.5, latitude: 20.5, height: 20_000_000, pitch: -90 } },
 ];
+/**
+ * The field's maximumScreenSpaceError: 2 pixels of this 160×120 canvas are 16 (the default) of a 1280×960 one, so
+ * each view loads the levels a screen of that size asks for, at a cost measured on the small canvas.
+ */
+const SCREEN_SPACE_ERROR = 2;
 const ERA5_LEVELS =
   "1,2,3,5,7,10,20,30,50,70,100,125,150,175,200,225,250,300,350,400,450,500,550,600,650,700,750,775,800,825,850,875,900,925,950,975,1000";
 
@@ -83,6 +88,7 @@ try {
           camera: view.camera,
           repeats: 3,
           storm: STORM,
+          maximumScreenSpaceError: SCREEN_SPACE_ERROR,
         },
       });
       rows.push({ set: set.name, view: view.name, ...result });
@@ -100,7 +106,8 @@ await writeMarkdown(path.join(OUT, "scale.md"), [
   "# Scale: the work per frame follows the view",
   "",
   `Measured by \`npm run bench:scale\` on ${report.date.slice(0, 10)} at ${report.resolution} (SwiftShader): the`,
-  "volume and 4,096 particles over each tile set, once the field holds steady. GPU bytes are the field's bricks for",
+  "volume and 4,096 particles over each tile set, once the field holds steady, with `maximumScreenSpaceError: 2`:",
+  "the levels a 1280×960 canvas asks for at the default 16. GPU bytes are the field's bricks for",
   "the volume and the particles together (speed, u, v; both bracketing steps); bricks are those on the GPU and those",
   "the frame wants (per variable and step, with their ancestors). Levels count from 0, the coarsest. Samples per",
   "frame are the volume's, from the CPU twin on every 16th pixel. Frame cost is the wall time of a forced render",
