@@ -1,39 +1,7 @@
-import { DataUsageError } from "./errors";
-import type { GridAxis, LevelMeta, Manifest } from "./manifestTypes";
+import type { GridAxis, LevelMeta } from "./manifestTypes";
 
 /** Metres per degree of latitude (and of longitude on the equator) on the WGS84 equatorial radius. */
 export const METRES_PER_DEGREE = (6378137 * Math.PI) / 180;
-
-/**
- * The coarsest pyramid level whose cells look small enough, like 3D Tiles'
- * screen-space error: a level's error is its cell size in metres (the larger of
- * its longitude step at the grid's mid-latitude and its latitude step) divided
- * by `metresPerPixel`.
- *
- * @param manifest - The tile set.
- * @param metresPerPixel - Ground size of one screen pixel at the volume, metres (> 0).
- * @param maximumScreenSpaceError - Largest acceptable cell size on screen, pixels (> 0); 3D Tiles' default is 16.
- * @returns A level index; the finest when none is fine enough. Performance: O(levels).
- */
-export function selectLevel(manifest: Manifest, metresPerPixel: number, maximumScreenSpaceError: number): number {
-  if (!(metresPerPixel > 0)) {
-    throw new DataUsageError(`selectLevel: metresPerPixel must be a number > 0, got ${metresPerPixel}.`);
-  }
-  if (!(maximumScreenSpaceError > 0)) {
-    throw new DataUsageError(
-      `selectLevel: maximumScreenSpaceError must be a number > 0, got ${maximumScreenSpaceError}.`,
-    );
-  }
-  const levels = manifest.tiles.levels;
-  const latitude = manifest.grid.latitude;
-  const midLatitudeRad = ((latitude.start + ((latitude.count - 1) * latitude.step) / 2) * Math.PI) / 180;
-  const cosine = Math.cos(midLatitudeRad);
-  for (let l = 0; l < levels.length; l++) {
-    const cellM = Math.max(levels[l].longitude.step * cosine, levels[l].latitude.step) * METRES_PER_DEGREE;
-    if (cellM / metresPerPixel <= maximumScreenSpaceError) return l;
-  }
-  return levels.length - 1;
-}
 
 /** Writes into `range` the first and last cells of an axis overlapping [from, to] degrees; false when none does. */
 function axisRange(axis: GridAxis, from: number, to: number, range: Int32Array): boolean {

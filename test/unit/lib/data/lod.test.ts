@@ -1,31 +1,5 @@
-import { METRES_PER_DEGREE, selectLevel, tilesInRectangle } from "../../../../lib/data/lod";
-import { parseManifest } from "../../../../lib/data/manifest";
+import { tilesInRectangle } from "../../../../lib/data/lod";
 import type { LevelMeta } from "../../../../lib/data/manifestTypes";
-import { globalManifestJson } from "../support/tileSet";
-
-function globalManifest() {
-  return parseManifest(JSON.stringify(globalManifestJson()), "https://example.test/manifest.json");
-}
-
-describe("selectLevel", () => {
-  const manifest = globalManifest();
-  // Global grid: mid-latitude 0, so the level-l cell is 2^(3-l) · 0.25° of latitude.
-  const cellM = (l: number) => 2 ** (3 - l) * 0.25 * METRES_PER_DEGREE;
-
-  test("picks the coarsest level whose cell on screen is within the SSE", () => {
-    expect(selectLevel(manifest, cellM(0) / 16, 16)).toBe(0);
-    expect(selectLevel(manifest, cellM(0) / 16 - 1, 16)).toBe(1);
-    expect(selectLevel(manifest, cellM(2) / 16, 16)).toBe(2);
-  });
-
-  test("gives the finest level when none is fine enough", () => {
-    expect(selectLevel(manifest, 1, 16)).toBe(3);
-  });
-
-  test("refuses a non-positive metresPerPixel", () => {
-    expect(() => selectLevel(manifest, 0, 16)).toThrow("selectLevel: metresPerPixel must be a number > 0, got 0.");
-  });
-});
 
 describe("tilesInRectangle", () => {
   // 600 × 300 columns of 0.5° from 170.25: three by two tiles of 256 columns, crossing the antimeridian (170 … 470).

@@ -1,5 +1,5 @@
 // The field's options: one table, resolved before any fetch, messages naming `options.<name>`; and the level
-// choice's pixel size, which must never reach selectLevel as NaN (it threw out of update() in 2D: issue 16).
+// choice's pixel size, which must never reach the brick choice as NaN (it threw out of update() in 2D: issue 16).
 import { DeveloperError } from "cesium";
 import { FIELD_DEFAULTS, FIELD_OPTIONS, resolveFieldOptions } from "../../../../lib/field/fieldOptions";
 import { metresPerPixelOf } from "../../../../lib/field/viewMetrics";

@@ -1,9 +1,11 @@
-// "Model no more than a scene needs" (issue 4): the level the field picks follows the screen-space error, and the
-// ray march's sample count follows that level's voxels along the ray, so the samples per ray fall as the camera
-// moves away, and a finer level added to the data set changes nothing for a distant view.
+// "Model no more than a scene needs" (issue 4): the level the field draws follows the screen-space error of its
+// bricks (lib/field/brickSelection.ts), and the ray march's sample count follows that level's voxels along the ray,
+// so the samples per ray fall as the camera moves away, and a finer level added to the data set changes nothing for
+// a distant view.
 import type { Manifest } from "../../../../lib/data/manifestTypes";
-import { selectLevel } from "../../../../lib/data/lod";
-import { metresPerPixelOf } from "../../../../lib/field/viewMetrics";
+import { Cartesian3 } from "cesium";
+import { brickGridOf } from "../../../../lib/field/brickLayout";
+import { createBrickMarks, selectBricks } from "../../../../lib/field/brickSelection";
 import { marchRay, type MarchSettings } from "../../../../lib/volume/cpuRayCaster";
 import { cartesianFromGeodetic, type Ray } from "../../../../lib/volume/shellGeometry";
 import { buildTransferFunction } from "../../../../lib/volume/transferFunction";
@@ -47,12 +49,15 @@ const settings: MarchSettings = {
 
 /** Samples the march takes along one oblique ray across the storm when the camera is `distanceM` from it. */
 function samplesAt(manifest: Manifest, distanceM: number): { level: number; samples: number } {
+  // The camera straight above the domain's centre, a 60° frustum 240 px high.
+  const grids = manifest.tiles.levels.map(brickGridOf);
   const view = {
-    camera: { frustum: { fovy: 60 * D }, positionCartographic: { height: distanceM } },
-    context: { drawingBufferWidth: 320, drawingBufferHeight: 240 },
-  } as never;
-  const metresPerPixel = metresPerPixelOf(view, 0)!;
-  const level = selectLevel(manifest, metresPerPixel, 16);
+    cameraPosition: Cartesian3.fromDegrees(117.5, 20, distanceM),
+    pixelsAngle: (2 * Math.tan(30 * D)) / 240,
+    metresPerPixel: 1,
+    heightRangeM: [0, heights[heights.length - 1]] as [number, number],
+  };
+  const level = selectBricks(grids, view, 16, createBrickMarks(grids), createBrickMarks(grids)).finestLevel;
   const meta = manifest.tiles.levels[level];
   const layout = createLayout();
   updateLayout(layout, bounds, [meta.longitude.count, meta.latitude.count, heights.length], heights, {}, 30, 1, 0);
@@ -66,7 +71,7 @@ function samplesAt(manifest: Manifest, distanceM: number): { level: number; samp
   return { level, samples: marchRay(ray, layout, source, settings, new Float64Array(4)) };
 }
 
-test("samples per ray fall as the camera moves away, with the level the screen-space error picks", () => {
+test("samples per ray fall as the camera moves away, with the level the bricks' screen-space error picks", () => {
   const manifest = pyramid(0.25, 4);
   const near = samplesAt(manifest, 300_000);
   const middle = samplesAt(manifest, 1_500_000);
