@@ -260,15 +260,17 @@ export class TyphoonField {
   }
 
   /**
-   * The textures to draw `variable` at `time` in this view. Starts loading the level and tiles the view needs
-   * (screen-space error within the GPU budget) and prefetches the next time step.
+   * The textures to draw `variable` at `time` in this view: both bracketing steps as bricks, each at the level its
+   * own screen-space error asks for within the GPU budget (docs/field.md). Starts loading the bricks the view needs
+   * and prefetches the next time step's tiles.
    *
    * @param frameState - Cesium's frame state, or any `{ context, camera? }`; without a camera the finest level
-   *   that fits the budget and all its tiles are used.
-   * @returns undefined until a first complete pair is on the GPU (or when `timeMode` "hide" hides `time`, or when
-   *   even level 0 does not fit the GPU budget: reported once on {@link errorEvent}, kind "gpu-limit"); then the
-   *   newest complete pair, keeping the last one while a newer one streams in. The object is reused per variable:
-   *   read it before the next call. Performance: no allocation once the textures exist; uploads arriving tiles.
+   *   that fits the budget and all its bricks are used.
+   * @returns undefined until a first pair covers the view (every wanted brick drawn, by itself or an ancestor), or
+   *   when `timeMode` "hide" hides `time`, or when even level 0's bricks in view do not fit the GPU budget (reported
+   *   once on {@link errorEvent}, kind "gpu-limit"); then the newest pair that covered the view, kept while a newer
+   *   one streams in. The object is reused per variable: read it before the next call. Performance: no allocation
+   *   once the atlases exist; gathers and uploads arriving bricks.
    */
   getVolumeTextures(
     frameState: FieldView & { readonly context: Context; readonly frameNumber?: number },
