@@ -2,7 +2,7 @@ import { ContextLimits } from "../cesium/renderer";
 import type { Context, Texture, Texture3D } from "../cesium/types";
 import { BRICK_COLUMNS, BRICK_PITCH, gatherBrick, type BrickGrid, type BrickSource } from "./brickLayout";
 import { ANCESTOR, WANTED, type BrickMarks } from "./brickSelection";
-import { BRICK_CELLS, brickCellRangesInto } from "./cellRanges";
+import { BRICK_CELLS, brickCellRangesInto, brickCellsDeep } from "./cellRanges";
 import {
   createBrickAtlas,
   createCellRangeTexture,
@@ -50,7 +50,7 @@ const SHRINK_AFTER_FRAMES = 30;
 function atlasBytes(count: number, depth: number, bytesPerSample: number): number {
   const [slotsX, slotsY] = slotGrid(count);
   const slots = slotsX * slotsY;
-  const cellsPerBrick = BRICK_CELLS[0] * BRICK_CELLS[1] * Math.ceil(depth / BRICK_CELLS[2]);
+  const cellsPerBrick = BRICK_CELLS[0] * BRICK_CELLS[1] * brickCellsDeep(depth);
   return slots * (BRICK_PITCH * BRICK_PITCH * depth * bytesPerSample + 8 * cellsPerBrick);
 }
 
@@ -194,7 +194,7 @@ export class BrickPyramid {
     const cells: [number, number, number] = [
       slotsX * BRICK_CELLS[0],
       slotsY * BRICK_CELLS[1],
-      Math.ceil(this.depth / BRICK_CELLS[2]),
+      brickCellsDeep(this.depth),
     ];
     return [atlas, createCellRangeTexture(this.context, cells)];
   }
@@ -221,7 +221,7 @@ export class BrickPyramid {
     const bx = b % grid.tilesX;
     const by = (b - bx) / grid.tilesX;
     if (!gatherBrick(source, bx, by, brick)) return false;
-    const rangeLength = 2 * BRICK_CELLS[0] * BRICK_CELLS[1] * Math.ceil(this.depth / BRICK_CELLS[2]);
+    const rangeLength = 2 * BRICK_CELLS[0] * BRICK_CELLS[1] * brickCellsDeep(this.depth);
     if (scratchRanges.length < rangeLength) scratchRanges = new Float32Array(rangeLength);
     const ranges = scratchRanges.subarray(0, rangeLength);
     brickCellRangesInto(brick, this.depth, this.format.bytesPerSample === 2 ? HALF_FLOAT_SLACK : 0, ranges);

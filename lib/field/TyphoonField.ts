@@ -413,7 +413,7 @@ export class TyphoonField {
     const heights = this.grid.heights;
     if (heights.length > ContextLimits.maximum3DTextureSize) return selection;
     const rectangle = viewRectangleDegreesOf(view, scratchView) ? scratchView : undefined;
-    const brickView = this.brickViewOf(view);
+    const brickView = this.brickViewOf(view, rectangle);
     const pyramids = this.pyramidsInUse(stamp);
     if (brickView !== undefined) {
       let sse = this.options.maximumScreenSpaceError;
@@ -452,8 +452,8 @@ export class TyphoonField {
     return this.selection;
   }
 
-  /** What brickSelection needs of the view; undefined without a camera. */
-  private brickViewOf(view: FieldView): BrickView | undefined {
+  /** What brickSelection needs of the view (seeing `rectangle`, degrees); undefined without a camera. */
+  private brickViewOf(view: FieldView, rectangle: Float64Array | undefined): BrickView | undefined {
     const camera = view.camera;
     const heights = this.grid.heights;
     const metresPerPixel = metresPerPixelOf(view, heights[heights.length - 1]);
@@ -466,7 +466,7 @@ export class TyphoonField {
       ? (2 * Math.tan(frustum.fovy! / 2)) / Math.max(1, view.context.drawingBufferHeight)
       : 0;
     b.metresPerPixel = metresPerPixel;
-    b.rectangle = viewRectangleDegreesOf(view, scratchView) ? scratchView : undefined;
+    b.rectangle = rectangle;
     b.heightRangeM[0] = heights[0];
     b.heightRangeM[1] = heights[heights.length - 1];
     return b;

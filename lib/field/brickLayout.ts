@@ -1,5 +1,5 @@
 /**
- * How a level is cut into bricks for the GPU (lib/field/LevelBricks.ts): squares of BRICK_COLUMNS × BRICK_COLUMNS
+ * How a level is cut into bricks for the GPU (lib/field/BrickPyramid.ts): squares of BRICK_COLUMNS × BRICK_COLUMNS
  * level texels over every height, each stored with a one-texel border copied from its neighbours so that the GPU's
  * trilinear filter reads across brick edges exactly as it reads inside a whole-level texture. At the level's edges
  * the border repeats the edge texel, as CLAMP_TO_EDGE does. Bricks are independent of the tiles they are read from.

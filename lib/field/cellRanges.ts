@@ -1,8 +1,9 @@
 /**
- * The range of values in each cell of a level texture, for empty-space skipping: a coarse grid of cells of
- * CELL_TEXELS texels, each holding the least and greatest value a trilinear read inside it can return (the texels of
- * the cell and the one-texel border around it, which filtering reaches). Missing texels (NaN) are left out; a cell
- * with no value holds (+∞, −∞), an empty range. Filled as tiles arrive, on the CPU, as the tiles are uploaded.
+ * The range of values in each cell, for empty-space skipping: a coarse grid of cells of CELL_TEXELS texels, each
+ * holding the least and greatest value a trilinear read inside it can return (the texels of the cell and the
+ * one-texel border around it, which filtering reaches). Missing texels (NaN) are left out; a cell with no value holds
+ * (+∞, −∞), an empty range. The GPU's come per brick, computed as the brick is uploaded (brickCellRangesInto); the CPU
+ * twin's per whole level (levelCellRanges), the same values on the same cells.
  */
 import type { TilePlacement } from "../data/tileGrid";
 import { BRICK_COLUMNS, BRICK_PITCH } from "./brickLayout";
@@ -94,12 +95,13 @@ export function levelCellRanges(
   return ranges;
 }
 
-/** Cells of a brick (lib/field/brickLayout.ts) along x and y, and texels of a cell along z: BRICK_COLUMNS / 8 and 4. */
-export const BRICK_CELLS: readonly [number, number, number] = [
-  BRICK_COLUMNS / CELL_TEXELS[0],
-  BRICK_COLUMNS / CELL_TEXELS[1],
-  CELL_TEXELS[2],
-];
+/** Cells of a brick (lib/field/brickLayout.ts) along x and y: BRICK_COLUMNS / 8. */
+export const BRICK_CELLS: readonly [number, number] = [BRICK_COLUMNS / CELL_TEXELS[0], BRICK_COLUMNS / CELL_TEXELS[1]];
+
+/** Cells of a brick of `depth` heights along z (a brick holds every height). */
+export function brickCellsDeep(depth: number): number {
+  return Math.ceil(depth / CELL_TEXELS[2]);
+}
 
 /**
  * The cell ranges of one brick from its values with their border (gatherBrick's BRICK_PITCH² · depth), into `out`:
@@ -115,7 +117,7 @@ export function brickCellRangesInto(
 ): Float32Array {
   const [cx, cy] = BRICK_CELLS;
   const mz = CELL_TEXELS[2];
-  const cz = Math.ceil(depth / mz);
+  const cz = brickCellsDeep(depth);
   for (let c = 0; c < 2 * cx * cy * cz; c += 2) {
     out[c] = Infinity;
     out[c + 1] = -Infinity;

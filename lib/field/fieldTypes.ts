@@ -63,7 +63,7 @@ export interface FieldVariable {
   readonly maxError: number;
 }
 
-/** Where a level texture lies: outer cell edges in degrees, heights of the lowest and highest levels in metres. */
+/** Where a level lies (the drawn level, for the primitives): outer cell edges in degrees, heights of the lowest and highest levels in metres. */
 export interface VolumeBounds {
   readonly west: number;
   readonly south: number;

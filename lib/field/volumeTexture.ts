@@ -1,15 +1,5 @@
 import { RuntimeError } from "cesium";
-import {
-  ContextLimits,
-  PixelDatatype,
-  PixelFormat,
-  Sampler,
-  Texture,
-  Texture3D,
-  TextureMagnificationFilter,
-  TextureMinificationFilter,
-  TextureWrap,
-} from "../cesium/renderer";
+import { clampedSampler, ContextLimits, PixelDatatype, PixelFormat, Texture, Texture3D } from "../cesium/renderer";
 import type { Context } from "../cesium/types";
 import { HALF_FLOAT_MAX, encodeHalfFloats } from "../data/halfFloat";
 import type { VariableMeta } from "../data/manifestTypes";
@@ -41,18 +31,8 @@ export function chooseTextureFormat(context: Context, variable: VariableMeta, pr
 
 let scratchHalf = new Uint16Array(0);
 
-function linearSampler(linear: boolean): Sampler {
-  return new Sampler({
-    wrapS: TextureWrap.CLAMP_TO_EDGE,
-    wrapT: TextureWrap.CLAMP_TO_EDGE,
-    wrapR: TextureWrap.CLAMP_TO_EDGE,
-    minificationFilter: linear ? TextureMinificationFilter.LINEAR : TextureMinificationFilter.NEAREST,
-    magnificationFilter: linear ? TextureMagnificationFilter.LINEAR : TextureMagnificationFilter.NEAREST,
-  });
-}
-
 /**
- * Creates a brick atlas (lib/field/LevelBricks.ts): slotsX × slotsY bricks of BRICK_PITCH² texels over `depth`
+ * Creates a brick atlas (lib/field/BrickPyramid.ts): slotsX × slotsY bricks of BRICK_PITCH² texels over `depth`
  * heights, left blank (only slots the page table points at are read).
  *
  * Performance: allocates the texture on the GPU, uploads nothing.
@@ -81,7 +61,7 @@ export function createBrickAtlas(
     depth,
     pixelFormat: PixelFormat.RED,
     pixelDatatype: format.pixelDatatype,
-    sampler: linearSampler(format.linear),
+    sampler: clampedSampler(format.linear),
     flipY: false,
   });
 }
@@ -111,7 +91,7 @@ export function uploadBrick(
   });
 }
 
-/** A page table: one RGBA32F texel per brick of a level (see LevelBricks), read with texelFetch. */
+/** A page table: one RGBA32F texel per brick of a level (see BrickPyramid), read with texelFetch. */
 export function createPageTable(context: Context, bricksX: number, bricksY: number, entries: Float32Array): Texture {
   return new Texture({
     context,
@@ -119,7 +99,7 @@ export function createPageTable(context: Context, bricksX: number, bricksY: numb
     height: bricksY,
     pixelFormat: PixelFormat.RGBA,
     pixelDatatype: PixelDatatype.FLOAT,
-    sampler: linearSampler(false),
+    sampler: clampedSampler(false),
     flipY: false,
     source: { width: bricksX, height: bricksY, arrayBufferView: entries },
   });
@@ -143,7 +123,7 @@ export function createCellRangeTexture(context: Context, cells: readonly [number
     depth: cells[2],
     pixelFormat: PixelFormat.RG,
     pixelDatatype: PixelDatatype.FLOAT,
-    sampler: linearSampler(false),
+    sampler: clampedSampler(false),
     flipY: false,
   });
 }

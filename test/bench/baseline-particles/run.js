@@ -6,7 +6,6 @@
 // particles go in solid-body rotation (half a turn and one turn) and in a uniform wind at 60°N, read back from the
 // GPU. Writes docs/bench/baseline-particles.json, baseline-particles.svg and baseline-particles.md.
 import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
-import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { ensureSample } from "../../support/tiles.js";
@@ -17,6 +16,7 @@ import { writeFlowTileSets } from "../../support/tiles.js";
 import { median } from "../shared/frame-timer.js";
 import { scatterChart } from "../shared/chart.js";
 import { writeMarkdown } from "../shared/markdown.js";
+import { machineDescription } from "../shared/machine.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const OUT = path.join(ROOT, "docs/bench");
@@ -339,7 +339,7 @@ try {
 if (!rotation || !eastward || !cost) throw new Error(`${LABEL}: no results`);
 const report = {
   date: new Date().toISOString(),
-  machine: `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, Node ${process.version}`,
+  machine: machineDescription(),
   browser: browserVersion,
   renderer: cost.renderer,
   timer: cost.timer,

@@ -5,7 +5,6 @@
 // docs/bench/baseline-volume.json, one chart per view (baseline-volume-<view>.svg: error against cost, both
 // primitives), baseline-volume.png (the pictures side by side) and baseline-volume.md.
 import { mkdirSync, writeFileSync } from "node:fs";
-import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { ensureSample } from "../../support/tiles.js";
@@ -16,6 +15,7 @@ import { pictureGrid } from "../shared/picture-grid.js";
 import { scatterChart } from "../shared/chart.js";
 import { writeMarkdown } from "../shared/markdown.js";
 import { VOLUME_VIEWS } from "../shared/volume-views.js";
+import { machineDescription } from "../shared/machine.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const OUT = path.join(ROOT, "docs/bench");
@@ -90,7 +90,7 @@ writeFileSync(path.join(OUT, "baseline-volume.png"), grid);
 const first = Object.values(views)[0];
 const report = {
   date: new Date().toISOString(),
-  machine: `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, Node ${process.version}`,
+  machine: machineDescription(),
   renderer: first.renderer,
   timer: first.timer,
   resolution: `${WIDTH}×${HEIGHT}`,

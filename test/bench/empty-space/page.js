@@ -22,18 +22,11 @@ export async function runEmptySpace(spec) {
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest);
   const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.base }));
   const textures = await waitForVolume(viewer, field, volume.variable);
-  const size = [...textures.size];
-  const { values0, values1, pages } = await volumeValuesOf(field, volume.variable, textures);
+  const values = await volumeValuesOf(field, volume.variable, textures);
   // The cell ranges the GPU's bricks hold (R16F rounding slack included), for the twin's skipping.
   const slack = 2 ** -11;
-  const ranges0 = CesiumTyphoon.levelCellRanges(values0, size, slack);
-  const ranges1 = CesiumTyphoon.levelCellRanges(values1, size, slack);
-  const motion = CesiumTyphoon.motionInTextureUnitsInto(
-    textures.motion,
-    textures.bounds,
-    CesiumTyphoon.createStormMotion(),
-  );
-  const values = { values0, values1, weight: textures.weight, size, motion, pages };
+  const ranges0 = CesiumTyphoon.levelCellRanges(values.values0, values.size, slack);
+  const ranges1 = CesiumTyphoon.levelCellRanges(values.values1, values.size, slack);
   const source = CesiumTyphoon.volumeSource(values);
   const layout = layoutOf(viewer, field, volume, textures);
   const render = () => viewer.render();

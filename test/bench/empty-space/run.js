@@ -4,7 +4,6 @@
 // (the CPU twin of the shader on every pixel), the frame cost of each (blocks of frames interleaved in one page), and
 // the RMSE between the two images. Writes docs/bench/empty-space.json, empty-space.svg and empty-space.md.
 import { writeFileSync } from "node:fs";
-import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { ensureSample } from "../../support/tiles.js";
@@ -14,6 +13,7 @@ import { runInBenchPage } from "../shared/bench-page.js";
 import { scatterChart } from "../shared/chart.js";
 import { writeMarkdown } from "../shared/markdown.js";
 import { VOLUME_VIEWS } from "../shared/volume-views.js";
+import { machineDescription } from "../shared/machine.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const OUT = path.join(ROOT, "docs/bench");
@@ -81,7 +81,7 @@ try {
 const first = Object.values(views)[0];
 const report = {
   date: new Date().toISOString(),
-  machine: `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, Node ${process.version}`,
+  machine: machineDescription(),
   renderer: first.renderer,
   timer: first.timer,
   resolution: `${WIDTH}×${HEIGHT}`,

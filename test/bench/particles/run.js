@@ -8,7 +8,6 @@
 // the simulation's share shows), and the cost of trail length and smoothing at 4,096 particles. Writes
 // docs/bench/particles.json, particles-accuracy.svg, particles-typhoon.svg, particles-count.svg and particles.md.
 import { mkdirSync, writeFileSync } from "node:fs";
-import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { ensureSample } from "../../support/tiles.js";
@@ -21,6 +20,7 @@ import { hatoStormAt } from "../../../data-tools/synth/hato.js";
 import { scatterChart } from "../shared/chart.js";
 import { writeMarkdown } from "../shared/markdown.js";
 import { distanceKm } from "../shared/great-circle.js";
+import { machineDescription } from "../shared/machine.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const OUT = path.join(ROOT, "docs/bench");
@@ -245,7 +245,7 @@ const typhoonRows = await typhoonAccuracy();
 const cost = await costs();
 const report = {
   date: new Date().toISOString(),
-  machine: `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, Node ${process.version}`,
+  machine: machineDescription(),
   timer: cost.timer,
   seconds: (performance.now() - started) / 1000,
   accuracy: { flow: "solid-body rotation, one 48-hour turn, 1°–6° from the centre", rows: accuracyRows },

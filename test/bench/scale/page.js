@@ -5,7 +5,13 @@
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, waitForVolume } from "/test/support/page/viewer.js";
 import { createFrameTimer } from "/test/bench/shared/frame-timer.js";
-import { forEveryPixelRay, layoutOf, marchSettingsOf, volumeValuesOf } from "/test/support/page/cpu-twin.js";
+import {
+  forEveryPixelRay,
+  layoutOf,
+  levelsDrawn,
+  marchSettingsOf,
+  volumeValuesOf,
+} from "/test/support/page/cpu-twin.js";
 
 /** The level drawing the point (degrees) at each step's page table, or -1. */
 function levelAt(textures, longitudeDeg, latitudeDeg) {
@@ -51,11 +57,10 @@ export async function runScaleView(spec) {
   }
   const frame = await timer.median(render, spec.repeats);
   const textures = field.getVolumeTextures(viewer.scene.frameState, "speed", viewer.clock.currentTime);
-  const levels = [...new Set(textures.pageLevels0)].filter((l) => l >= 0).sort();
   const result = {
     levels: field.manifest.tiles.levels.length,
     drawnLevel: textures.level,
-    levelsDrawn: levels,
+    levelsDrawn: levelsDrawn(textures),
     levelAtStorm: levelAt(textures, spec.storm[0], spec.storm[1]),
     finestSize: [field.grid.longitude.count, field.grid.latitude.count, field.grid.heights.length],
     residentBytes: field.residentBytes,
@@ -64,9 +69,7 @@ export async function runScaleView(spec) {
     glError: gl.getError(),
   };
   // Samples per frame from the CPU twin on every 4th pixel of every 4th row, times 16.
-  const { values0, values1, pages } = await volumeValuesOf(field, volume.variable, textures);
-  const values = { values0, values1, weight: textures.weight, size: [...textures.size], pages };
-  const source = CesiumTyphoon.volumeSource(values);
+  const source = CesiumTyphoon.volumeSource(await volumeValuesOf(field, volume.variable, textures));
   const layout = layoutOf(viewer, field, volume, textures);
   const settings = marchSettingsOf(volume);
   const pixel = new Float64Array(4);

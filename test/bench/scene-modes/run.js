@@ -3,7 +3,6 @@
 // against 3D, for the same screen (the sample typhoon from straight above, the same camera place in each mode),
 // interleaved blocks of frames. Writes docs/bench/scene-modes.json, scene-modes.svg and scene-modes.md.
 import { mkdirSync, writeFileSync } from "node:fs";
-import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { ensureSample } from "../../support/tiles.js";
@@ -12,6 +11,7 @@ import { launchBrowser } from "../../support/browser.js";
 import { runInBenchPage } from "../shared/bench-page.js";
 import { scatterChart } from "../shared/chart.js";
 import { writeMarkdown } from "../shared/markdown.js";
+import { machineDescription } from "../shared/machine.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const OUT = path.join(ROOT, "docs/bench");
@@ -58,7 +58,7 @@ const rowIn3D = (row) =>
   );
 const report = {
   date: new Date().toISOString(),
-  machine: `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, Node ${process.version}`,
+  machine: machineDescription(),
   timer: result.timer,
   seconds: (performance.now() - started) / 1000,
   camera: CAMERA,

@@ -18,6 +18,7 @@ import { fileURLToPath } from "node:url";
 import { writeMarkdown } from "../shared/markdown.js";
 import { ARCO_LEVELS_HPA } from "./arco-store.js";
 import { measureZarrCase } from "./zarr-case.js";
+import { machineDescription } from "../shared/machine.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const BIN = path.join(ROOT, "data-tools/cli/bin.js");
@@ -202,7 +203,7 @@ if (!quick && measures("zarr")) {
   console.log(`bench:tiles: ${JSON.stringify(measured)}`);
 }
 
-const machine = `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, Node ${process.version}`;
+const machine = machineDescription({ memory: true });
 mkdirSync(path.join(ROOT, "docs/bench"), { recursive: true });
 const jsonPath = path.join(ROOT, "docs/bench/tiles.json");
 if (only !== undefined && existsSync(jsonPath)) {

@@ -10,6 +10,7 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { median } from "../shared/frame-timer.js";
 import { writeMarkdown } from "../shared/markdown.js";
+import { machineDescription } from "../shared/machine.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const BIN = path.join(ROOT, "data-tools/cli/bin.js");
@@ -87,7 +88,7 @@ for (let repeat = 0; repeat < REPEATS; repeat++) {
 rmSync(single, { recursive: true, force: true });
 rmSync(input, { force: true });
 
-const machine = `${os.cpus()[0]?.model ?? "unknown CPU"}, ${os.cpus().length} cores, Node ${process.version}`;
+const machine = machineDescription();
 const singleS = median(seconds.single);
 const rows = PART_COUNTS.map((n) => ({
   parts: n,

@@ -7,7 +7,7 @@
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas, waitForVolume } from "/test/support/page/viewer.js";
-import { forEveryPixelRay, layoutOf } from "/test/support/page/cpu-twin.js";
+import { forEveryPixelRay, layoutOf, volumeValuesOf } from "/test/support/page/cpu-twin.js";
 import { createFrameTimer, overEmpty, rendererName } from "/test/bench/shared/frame-timer.js";
 import { maskOf, rmse, ssim } from "/test/bench/shared/image-metrics.js";
 
@@ -28,10 +28,7 @@ function jitterOffset(x, y, height) {
  * level the GPU draws: returns config → Float64Array per study ray (NaN where the ray misses the volume).
  */
 async function peakSampler(viewer, field, volume, textures, spec) {
-  const size = [...textures.size];
-  const values0 = await field.loadVolume(volume.variable, textures.timeIndex0, textures.level);
-  const values1 = await field.loadVolume(volume.variable, textures.timeIndex1, textures.level);
-  const source = CesiumTyphoon.volumeSource({ values0, values1, weight: textures.weight, size });
+  const source = CesiumTyphoon.volumeSource(await volumeValuesOf(field, volume.variable, textures));
   const layout = layoutOf(viewer, field, volume, textures);
   const pixel = new Float64Array(4);
   let peak = -Infinity;

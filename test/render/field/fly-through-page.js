@@ -47,19 +47,33 @@ export async function runFlyThrough(spec) {
   viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, maximumSamples: 32 }));
   viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 256 }));
   const samples = [];
+  /** The level drawn at each stop once everything the view wants there has arrived. */
+  const stopLevels = [];
   let worstBytes = 0;
+  const legs = STOPS.length - 1;
+  const stopFrames = new Set(STOPS.map((_, k) => Math.round((k * spec.frames) / legs)));
   for (let frame = 0; frame <= spec.frames; frame++) {
     setView(viewer, cameraAt(frame, spec.frames));
     viewer.render();
     worstBytes = Math.max(worstBytes, field.residentBytes.gpu);
     // Let tiles arrive (fetch and decode resolve between frames).
     if (frame % 5 === 0) await wait(0);
+    if (stopFrames.has(frame)) {
+      // At a stop, wait for the field itself (not for a time): what the view wants is then on the GPU.
+      for (let i = 0; i < 500 && !field.tilesLoaded; i++) {
+        viewer.render();
+        worstBytes = Math.max(worstBytes, field.residentBytes.gpu);
+        await wait(10);
+      }
+      const textures = field.getVolumeTextures(viewer.scene.frameState, "speed", viewer.clock.currentTime);
+      stopLevels.push({ loaded: field.tilesLoaded, level: textures?.level ?? -1 });
+    }
     if (frame % spec.sampleEvery === 0) {
       const textures = field.getVolumeTextures(viewer.scene.frameState, "speed", viewer.clock.currentTime);
       samples.push({ frame, gpu: field.residentBytes.gpu, live: counter.live(), level: textures?.level ?? -1 });
     }
   }
-  const result = { samples, worstBytes, errors, glError: gl.getError() };
+  const result = { samples, stopLevels, worstBytes, errors, glError: gl.getError() };
   viewer.destroy();
   field.destroy();
   return result;

@@ -29,14 +29,17 @@ afterAll(async () => {
 test("resident GPU bytes stay within the budget on every frame of the flight", () => {
   console.log(
     `fly-through: worst ${(result.worstBytes / 1e6).toFixed(2)} MB of ${(BUDGET / 1e6).toFixed(2)}; ` +
-      `levels ${result.samples.map((s) => s.level).join(" ")}; bytes ${result.samples.map((s) => (s.gpu / 1e6).toFixed(2)).join(" ")}`,
+      `levels at the stops ${result.stopLevels.map((s) => s.level).join(" ")}; bytes ${result.samples.map((s) => (s.gpu / 1e6).toFixed(2)).join(" ")}`,
   );
   expect(result.errors).toEqual([]);
   expect(result.glError).toBe(0);
   expect(result.worstBytes).toBeLessThanOrEqual(BUDGET);
-  // The flight did change what is resident: the storm drew the finest level, the globe level 0.
-  expect(Math.max(...result.samples.map((s) => s.level))).toBe(1);
-  expect(result.samples.at(-1).level).toBe(0);
+  // The flight did change what is resident: at its stops (globe, storm, antimeridian, globe), once loaded, the storm
+  // drew the finest level and the globe level 0.
+  expect(result.stopLevels.map((stop) => stop.loaded)).toEqual([true, true, true, true]);
+  expect(result.stopLevels[1].level).toBe(1);
+  expect(result.stopLevels[0].level).toBe(0);
+  expect(result.stopLevels[3].level).toBe(0);
 });
 
 test("the live WebGL objects stay flat: the end of the flight holds what its start held", () => {

@@ -5,7 +5,7 @@
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas, sceneModeOptions, waitForVolume } from "/test/support/page/viewer.js";
-import { layoutOf, marchSettingsOf, pixelRays, volumeValuesOf } from "/test/support/page/cpu-twin.js";
+import { layoutOf, levelsDrawn, marchSettingsOf, pixelRays, volumeValuesOf } from "/test/support/page/cpu-twin.js";
 
 /** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
 function compare(gpu, cpu) {
@@ -51,16 +51,12 @@ export async function runReference(spec) {
   const textures = await waitForVolume(viewer, field, volume.variable);
   const { level, weight } = textures;
   const size = [...textures.size];
-  // Copied now: the page tables follow the view, and the twin must read the ones this frame drew.
-  const { values0, values1, pages, levelsUsed } = await volumeValuesOf(field, volume.variable, textures);
+  const levelsUsed = levelsDrawn(textures);
+  // What the twin reads: both steps, their storm motion in the level texture's coordinates ("motion" blending;
+  // inactive: linear), and the coarser levels the page tables draw from.
+  const values = await volumeValuesOf(field, volume.variable, textures);
   const layout = layoutOf(viewer, field, volume, textures);
-  // The pair's storm motion in the level texture's coordinates ("motion" blending; inactive: linear).
-  const motion = CesiumTyphoon.motionInTextureUnitsInto(
-    textures.motion,
-    textures.bounds,
-    CesiumTyphoon.createStormMotion(),
-  );
-  const motionActive = motion.active;
+  const motionActive = values.motion.active;
   const scene = viewer.scene;
   const rayAt = pixelRays(viewer.camera);
   // 2D and Columbus view: the rays are in map coordinates, and the twin marches the map's box.
@@ -86,7 +82,7 @@ export async function runReference(spec) {
       spec.height,
       rayAt,
       layout,
-      { values0, values1, weight, size, motion, pages },
+      values,
       settings,
       geometryOf(layout),
     );
@@ -95,8 +91,8 @@ export async function runReference(spec) {
     // right time blended the other way ("linear" for a motion-blended image, "motion" for a linear one).
     const controlMotion = spec.controlBlending === "motion" ? motionOf(field, textures) : undefined;
     const controlValues = spec.controlBlending
-      ? { values0, values1, weight, size, motion: controlMotion, pages }
-      : { values0, values1, weight: spec.controlClip ? weight : 0, size, motion, pages };
+      ? { ...values, motion: controlMotion }
+      : { ...values, weight: spec.controlClip ? weight : 0 };
     const control = CesiumTyphoon.renderReferenceImage(
       spec.width,
       spec.height,

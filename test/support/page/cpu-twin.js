@@ -64,28 +64,45 @@ export function forEveryPixelRay(camera, width, height, every, visit) {
 }
 
 /**
- * The values the CPU twin reads for `textures` (field.getVolumeTextures): both steps of the drawn level and, where
- * the page tables draw bricks of coarser levels, those levels too (`pages`, as CesiumTyphoon.BrickPages), loaded
- * from the field's tiles. `pages` is absent when the drawn level draws every brick.
+ * What the CPU twin reads for `textures` (field.getVolumeTextures), as CesiumTyphoon.VolumeValues: both steps of the
+ * drawn level, the blend weight, the storm motion in the level's texture coordinates and, where the page tables draw
+ * bricks of coarser levels, those levels too (`pages`, as CesiumTyphoon.BrickPages; absent when the drawn level draws
+ * every brick), loaded from the field's tiles. The page tables are copied first: they follow the view.
  */
 export async function volumeValuesOf(field, variable, textures) {
   const { level, timeIndex0, timeIndex1 } = textures;
-  const values0 = await field.loadVolume(variable, timeIndex0, level);
-  const values1 = await field.loadVolume(variable, timeIndex1, level);
-  const used = new Set([...textures.pageLevels0, ...textures.pageLevels1].filter((l) => l >= 0 && l !== level));
-  if (used.size === 0) return { values0, values1, pages: undefined, levelsUsed: [level] };
-  const levels = field.manifest.tiles.levels;
-  const pages = {
-    levels0: Int8Array.from(textures.pageLevels0),
-    levels1: Int8Array.from(textures.pageLevels1),
-    drawnLevel: level,
-    values0: [],
-    values1: [],
-    sizes: levels.map((l) => [l.longitude.count, l.latitude.count, field.grid.heights.length]),
+  const levels0 = Int8Array.from(textures.pageLevels0);
+  const levels1 = Int8Array.from(textures.pageLevels1);
+  const motion = CesiumTyphoon.motionInTextureUnitsInto(
+    textures.motion,
+    textures.bounds,
+    CesiumTyphoon.createStormMotion(),
+  );
+  const values = {
+    values0: await field.loadVolume(variable, timeIndex0, level),
+    values1: await field.loadVolume(variable, timeIndex1, level),
+    weight: textures.weight,
+    size: [...textures.size],
+    motion,
+    pages: undefined,
   };
-  for (const l of used) {
-    pages.values0[l] = await field.loadVolume(variable, timeIndex0, l);
-    pages.values1[l] = await field.loadVolume(variable, timeIndex1, l);
+  const coarser = levelsDrawn(textures).filter((l) => l !== level);
+  if (coarser.length === 0) return values;
+  const sizes = field.manifest.tiles.levels.map((l) => [
+    l.longitude.count,
+    l.latitude.count,
+    field.grid.heights.length,
+  ]);
+  values.pages = { levels0, levels1, drawnLevel: level, values0: [], values1: [], sizes };
+  for (const l of coarser) {
+    values.pages.values0[l] = await field.loadVolume(variable, timeIndex0, l);
+    values.pages.values1[l] = await field.loadVolume(variable, timeIndex1, l);
   }
-  return { values0, values1, pages, levelsUsed: [...used, level].sort() };
+  return values;
+}
+
+/** The levels `textures`' page tables draw from (either step), ascending. */
+export function levelsDrawn(textures) {
+  const levels = new Set([...textures.pageLevels0, ...textures.pageLevels1].filter((l) => l >= 0));
+  return [...levels].sort((a, b) => a - b);
 }

@@ -6,6 +6,13 @@ import {
   gatherBrick,
   type BrickSource,
 } from "../../../../lib/field/brickLayout";
+import {
+  BRICK_CELLS,
+  brickCellRangesInto,
+  brickCellsDeep,
+  CELL_TEXELS,
+  levelCellRanges,
+} from "../../../../lib/field/cellRanges";
 
 // A level of 150 × 70 texels over 3 heights, cut into tiles of 100 columns (not a multiple of the bricks' 64, so that
 // bricks straddle tiles): 2 × 1 tiles, 3 × 2 bricks.
@@ -82,5 +89,50 @@ describe("gatherBrick", () => {
     const source = sourceOf((x) => x === 0);
     expect(gatherBrick(source, 1, 0, new Float32Array(BRICK_PITCH * BRICK_PITCH * DEPTH))).toBe(false);
     expect(source.asked).toEqual(["0,0", "1,0"]);
+  });
+});
+
+describe("brickCellRangesInto", () => {
+  test("gives each brick's cells the ranges the whole level's cells have (the GPU's and the CPU twin's skipping agree)", () => {
+    // The level of valueAt, a sharp front and missing texels added.
+    const level = new Float32Array(COLUMNS * ROWS * DEPTH);
+    for (let k = 0; k < DEPTH; k++)
+      for (let j = 0; j < ROWS; j++)
+        for (let i = 0; i < COLUMNS; i++)
+          level[i + COLUMNS * (j + ROWS * k)] = (i * 7 + j * 13 + k * 5) % 17 === 0 ? NaN : (i >= 64 ? 40 : 0) + j;
+    const source: BrickSource = {
+      columns: COLUMNS,
+      rows: ROWS,
+      depth: DEPTH,
+      tileColumns: COLUMNS,
+      tilesX: 1,
+      tileAt: () => level,
+    };
+    const slack = 2 ** -11;
+    const whole = levelCellRanges(level, [COLUMNS, ROWS, DEPTH], slack);
+    const cellsX = Math.ceil(COLUMNS / CELL_TEXELS[0]);
+    const cellsY = Math.ceil(ROWS / CELL_TEXELS[1]);
+    const deep = brickCellsDeep(DEPTH);
+    const brick = new Float32Array(BRICK_PITCH * BRICK_PITCH * DEPTH);
+    const ranges = new Float32Array(2 * BRICK_CELLS[0] * BRICK_CELLS[1] * deep);
+    let compared = 0;
+    for (let by = 0; by < 2; by++) {
+      for (let bx = 0; bx < 3; bx++) {
+        expect(gatherBrick(source, bx, by, brick)).toBe(true);
+        brickCellRangesInto(brick, DEPTH, slack, ranges);
+        for (let z = 0; z < deep; z++)
+          for (let y = 0; y < BRICK_CELLS[1]; y++)
+            for (let x = 0; x < BRICK_CELLS[0]; x++) {
+              const cx = bx * BRICK_CELLS[0] + x;
+              const cy = by * BRICK_CELLS[1] + y;
+              if (cx >= cellsX || cy >= cellsY) continue; // past the level's edge: never read
+              const b = 2 * (x + BRICK_CELLS[0] * (y + BRICK_CELLS[1] * z));
+              const w = 2 * (cx + cellsX * (cy + cellsY * z));
+              expect([ranges[b], ranges[b + 1]]).toEqual([whole[w], whole[w + 1]]);
+              compared++;
+            }
+      }
+    }
+    expect(compared).toBe(cellsX * cellsY * deep);
   });
 });
