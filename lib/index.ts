@@ -64,9 +64,15 @@ export type {
 export type { VolumePickResult } from "./volume/volumePick";
 export { drawVolumeLegend, type VolumeLegendOptions } from "./volume/legend";
 export { formatUnits } from "./legend/formatUnits";
-export { buildOpaqueAhead, buildTransferFunction, rangeMayBeOpaque } from "./volume/transferFunction";
+export {
+  buildOpaqueAhead,
+  buildTransferFunction,
+  mayHaveEmptyCells,
+  rangeMayBeOpaque,
+} from "./volume/transferFunction";
 export { CELL_TEXELS, levelCellRanges } from "./field/cellRanges";
 export { BRICK_COLUMNS, BRICK_PITCH } from "./field/brickLayout";
+export { BRICK_ATLAS_SHRINK_FRAMES } from "./field/BrickPyramid";
 export {
   renderReferenceImage,
   marchRay,

@@ -2,7 +2,8 @@
 // CELL_TEXELS texels holding the least and greatest value a trilinear read inside the cell can return
 // (lib/field/cellRanges.ts), in a range atlas with a slot per brick slot, and the transfer function an index of the
 // first texel with opacity at or after each texel. A sample whose cells (where it reads each time step) hold no value
-// with opacity adds nothing; the ray march passes over the samples after it that stay in those cells. The CPU twin is
+// with opacity adds nothing; the ray march passes over the samples after it that stay in those cells. So does one in
+// a page with no brick on the GPU (it reads missing data), over the samples that stay in that page. The CPU twin is
 // lib/volume/cpuRayCaster.ts.
 //
 // Expects, defined before it: CELL_TEXELS (a vec3), TRANSFER_FUNCTION_SIZE, BRICK_PITCH (lib/volume/volumeShaders.ts)
@@ -15,19 +16,28 @@ uniform highp sampler3D u_cellRanges1;
 // The first table texel with opacity at or after each texel (TRANSFER_FUNCTION_SIZE where none), R16F.
 uniform highp sampler2D u_opaqueAhead;
 
+// The cell of a point in a page with no brick: every such point reads missing data and adds nothing.
+const ivec3 ABSENT_CELL = ivec3(-2);
+
 // The range-atlas cell holding a drawn-level texel-space point, read through the page table `pages`, and the cell's
-// size in drawn-level texels (larger where a coarser brick draws the point); false where no brick on the GPU does.
+// size in drawn-level texels (larger where a coarser brick draws the point); false where no brick on the GPU does,
+// and then the cell is ABSENT_CELL, a page over every height.
 bool rangeCellOf(highp sampler2D pages, vec3 texel, out ivec3 cell, out vec3 cellTexels) {
     vec2 atlasTexel;
     float scale;
     bool present = brickAt(pages, texel.xy, u_volumeSize.xy, atlasTexel, scale);
+    if (!present) {
+        cell = ABSENT_CELL;
+        cellTexels = vec3(float(BRICK_COLUMNS), float(BRICK_COLUMNS), u_volumeSize.z);
+        return false;
+    }
     vec2 slot = floor(atlasTexel / float(BRICK_PITCH));
     vec2 local = clamp(atlasTexel - slot * float(BRICK_PITCH) - 1.0, vec2(0.0), vec2(float(BRICK_COLUMNS) - 0.001));
     ivec2 cellsPerBrick = ivec2(float(BRICK_COLUMNS) / CELL_TEXELS.xy);
     int z = int(floor(clamp(texel.z, 0.0, u_volumeSize.z - 0.001) / CELL_TEXELS.z));
     cell = ivec3(ivec2(slot) * cellsPerBrick + ivec2(floor(local / CELL_TEXELS.xy)), z);
-    cellTexels = vec3(CELL_TEXELS.xy / max(scale, 1.0e-6), CELL_TEXELS.z);
-    return present;
+    cellTexels = vec3(CELL_TEXELS.xy / scale, CELL_TEXELS.z);
+    return true;
 }
 
 // Whether any value in range (min, max) can have opacity under the table, values clamped onto the table's value

@@ -238,15 +238,15 @@ void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
         vec3 uvw = volumeCoordinates(positionWC);
 #endif
 #ifdef EMPTY_SPACE
-        // A sample in cells with no value that has opacity adds nothing; so do the samples after it that stay in
-        // those cells, judged by the texel-space speed since the last sample checked, less one for the path's
-        // curvature: they are passed over unread.
+        // A sample in cells with no value that has opacity adds nothing, and so does one in a page with no brick on
+        // the GPU (either step: it reads missing data); so do the samples after it that stay in those cells or
+        // pages, judged by the texel-space speed since the last sample checked, less one for the path's curvature:
+        // they are passed over unread.
         vec3 uvw0;
         vec3 uvw1;
         stepCoordinates(uvw, uvw0, uvw1);
         vec3 here0 = uvw0 * u_volumeSize;
         vec3 here1 = uvw1 * u_volumeSize;
-        // Where no brick draws a step the sample reads missing data: it is not skipped, and adds nothing.
         ivec3 c0;
         ivec3 c1;
         bool present0 = rangeCellOf(u_pages0, here0, c0, cellTexels0);
@@ -254,7 +254,7 @@ void march(vec3 originWC, vec3 directionWC, float tEnter, float tExit) {
         if (c0 != cell0 || c1 != cell1) {
             cell0 = c0;
             cell1 = c1;
-            empty = present0 && present1 && !cellsMayBeOpaque(c0, c1, u_valueRange);
+            empty = !present0 || !present1 || !cellsMayBeOpaque(c0, c1, u_valueRange);
         }
         int ahead = 0;
         if (empty && previous >= 0) {

@@ -43,8 +43,11 @@ function capacityFor(count: number): number {
   return Math.min(Math.max(1, Math.ceil(count * 1.25)), maximumAtlasBricks());
 }
 
-/** Frames in a row a view must need much less than the atlas holds before it is made smaller. */
-const SHRINK_AFTER_FRAMES = 30;
+/**
+ * Frames in a row a view must need much less than the atlas holds before it is made smaller (every brick is then
+ * gathered again, from tiles that may have left the CPU cache: a parent may draw for a few frames).
+ */
+export const BRICK_ATLAS_SHRINK_FRAMES = 30;
 
 /** GPU bytes of an atlas of `count` slots over `depth` heights: the values and their cell ranges (8 bytes a cell). */
 function atlasBytes(count: number, depth: number, bytesPerSample: number): number {
@@ -153,7 +156,7 @@ export class BrickPyramid {
     // Grown at once when too small; shrunk when the view has needed under half of it for a while (a brief spike,
     // such as a frame without a view rectangle, does not keep its memory).
     this.smallFrames = capacityFor(count) * 2 <= capacity ? this.smallFrames + 1 : 0;
-    if (count > capacity || this.smallFrames > SHRINK_AFTER_FRAMES) {
+    if (count > capacity || this.smallFrames > BRICK_ATLAS_SHRINK_FRAMES) {
       this.resize(capacityFor(count));
       this.smallFrames = 0;
     }

@@ -11,9 +11,17 @@ import {
   type Ray,
   type ShellBox,
 } from "./shellGeometry";
-import { sampleNearest, sampleTrilinear, stepPositionsInto, type VolumeValues } from "./cpuSampling";
+import {
+  pageIndexAt,
+  pageLevelAt,
+  sampleNearest,
+  sampleTrilinear,
+  stepPositionsInto,
+  type VolumeValues,
+} from "./cpuSampling";
 import { lookupTransferFunction, rangeMayBeOpaque } from "./transferFunction";
 import { CELL_TEXELS, cellGridSize } from "../field/cellRanges";
+import { BRICK_COLUMNS } from "../field/brickLayout";
 import { textureCoordinates, type VolumeLayout } from "./volumeLayout";
 import type { InterpolationMode } from "./volumeTypes";
 
@@ -39,11 +47,16 @@ export interface MarchSettings {
 /**
  * What empty-space skipping reads: each step's cell ranges of the drawn level (lib/field/cellRanges.ts,
  * `levelCellRanges`) and the table's opaque-ahead index (`buildOpaqueAhead`), and the volume whose storm motion says
- * where each step is read. Not used where the volume has `pages` (coarser bricks drawing parts of the view).
+ * where each step is read. Where the volume has `pages` (bricks of coarser levels or of none drawing parts of the
+ * view), each coarser level's cell ranges by level index too, as the GPU's range atlas holds them per brick (a level
+ * without them is taken as possibly opaque throughout); pages with no brick are passed over whole, as the GPU passes
+ * over them.
  */
 export interface EmptySpace {
   readonly ranges0: Float32Array;
   readonly ranges1: Float32Array;
+  readonly pageRanges0?: readonly (Float32Array | undefined)[];
+  readonly pageRanges1?: readonly (Float32Array | undefined)[];
   readonly opaqueAhead: Uint16Array;
   readonly volume: VolumeValues;
 }
@@ -84,17 +97,25 @@ const last1 = new Float64Array(3);
 const speed0 = new Float64Array(3);
 const speed1 = new Float64Array(3);
 const scratchCells: [number, number, number] = [0, 0, 0];
+const scratchLevelCells: [number, number, number] = [0, 0, 0];
+const cellTexels0 = new Float64Array(3);
+const cellTexels1 = new Float64Array(3);
 
 /**
- * Samples of a straight texel-space path from `texel` moving `velocity` texels a sample that stay in the cell holding
- * `texel` (the distance to the cell's exit face along the path over the speed, on the axis that leaves first).
+ * Samples of a straight texel-space path from `texel` moving `velocity` texels a sample that stay in the cell of
+ * `cellTexels` texels (default the drawn level's cells) holding `texel` (the distance to the cell's exit face along
+ * the path over the speed, on the axis that leaves first).
  */
-export function samplesInCell(texel: ArrayLike<number>, velocity: ArrayLike<number>): number {
+export function samplesInCell(
+  texel: ArrayLike<number>,
+  velocity: ArrayLike<number>,
+  cellTexels: ArrayLike<number> = CELL_TEXELS,
+): number {
   let samples = Infinity;
   for (let axis = 0; axis < 3; axis++) {
     const v = velocity[axis];
     if (v === 0) continue;
-    const size = CELL_TEXELS[axis];
+    const size = cellTexels[axis];
     const low = Math.floor(texel[axis] / size) * size;
     const distance = v > 0 ? low + size - texel[axis] : texel[axis] - low;
     samples = Math.min(samples, distance / Math.abs(v));
@@ -108,6 +129,85 @@ function cellIndex(x: number, y: number, z: number, cells: readonly number[]): n
   const cy = Math.min(cells[1] - 1, Math.max(0, Math.floor(y / CELL_TEXELS[1])));
   const cz = Math.min(cells[2] - 1, Math.max(0, Math.floor(z / CELL_TEXELS[2])));
   return cx + cells[0] * (cy + cells[1] * cz);
+}
+
+/** A cell key (see {@link stepCellOf}) for a point in a page with no brick: any such page adds nothing. */
+const ABSENT_CELL = -2;
+/** Keys of cells of level L are L · LEVEL_KEY + the cell's index in that level's grid. */
+const LEVEL_KEY = 2 ** 26;
+
+/**
+ * The cell of the range grid holding drawn-level texel position `texel` at a step, as a key (the drawn level's cell
+ * index without pages; with them L · LEVEL_KEY + the index in level L's grid, or ABSENT_CELL where no brick draws it,
+ * as glsl/volume/emptySpace.chunk.glsl's rangeCellOf finds it), and the cell's size in drawn-level texels into
+ * `cellTexels`: a coarser level's cells are larger, an absent page is one cell of a page over every height.
+ */
+function stepCellOf(
+  volume: VolumeValues,
+  step: 0 | 1,
+  texel: Float64Array,
+  cells: readonly number[],
+  cellTexels: Float64Array,
+): number {
+  const pages = volume.pages;
+  const level = pages === undefined ? -1 : pageLevelAt(pages, volume.size, step, texel[0], texel[1]);
+  if (pages === undefined || level === pages.drawnLevel) {
+    cellTexels.set(CELL_TEXELS);
+    const key = cellIndex(texel[0], texel[1], texel[2], cells);
+    return pages === undefined ? key : level * LEVEL_KEY + key;
+  }
+  if (level < 0) {
+    cellTexels[0] = cellTexels[1] = BRICK_COLUMNS;
+    cellTexels[2] = volume.size[2];
+    return ABSENT_CELL;
+  }
+  const scale = 2 ** (level - pages.drawnLevel);
+  const size = pages.sizes[level];
+  cellTexels[0] = CELL_TEXELS[0] / scale;
+  cellTexels[1] = CELL_TEXELS[1] / scale;
+  cellTexels[2] = CELL_TEXELS[2];
+  // The level's texel, kept inside the brick that draws the page (the GPU clamps its read onto that brick's slot).
+  const [nx, ny] = volume.size;
+  const x = Math.min(Math.max(texel[0], 0), nx);
+  const y = Math.min(Math.max(texel[1], 0), ny);
+  const page = pageIndexAt(volume.size, x, y);
+  const across = Math.ceil(nx / BRICK_COLUMNS);
+  const px = page % across;
+  const py = (page - px) / across;
+  const bx = Math.floor(px * scale) * BRICK_COLUMNS;
+  const by = Math.floor(py * scale) * BRICK_COLUMNS;
+  const lx = bx + Math.min(Math.max(x * scale - bx, 0), BRICK_COLUMNS - 0.001);
+  const ly = by + Math.min(Math.max(y * scale - by, 0), BRICK_COLUMNS - 0.001);
+  return level * LEVEL_KEY + cellIndex(lx, ly, texel[2], cellGridSize(size, scratchLevelCells));
+}
+
+/** The cell ranges a key of {@link stepCellOf} reads at a step; undefined: none. */
+function rangesOf(skip: EmptySpace, step: 0 | 1, key: number): Float32Array | undefined {
+  const pages = skip.volume.pages;
+  const level = Math.floor(key / LEVEL_KEY);
+  if (pages === undefined || level === pages.drawnLevel) return step === 0 ? skip.ranges0 : skip.ranges1;
+  return (step === 0 ? skip.pageRanges0 : skip.pageRanges1)?.[level];
+}
+
+/**
+ * Whether a sample reading the cells of keys key0 and key1 may have opacity: not in a page with no brick; else where a
+ * blend of the two reads (between their cells' extremes) may have some.
+ */
+function cellsMayBeOpaque(
+  skip: EmptySpace,
+  key0: number,
+  key1: number,
+  valueRange: readonly [number, number],
+): boolean {
+  if (key0 === ABSENT_CELL || key1 === ABSENT_CELL) return false;
+  const ranges0 = rangesOf(skip, 0, key0);
+  const ranges1 = rangesOf(skip, 1, key1);
+  if (ranges0 === undefined || ranges1 === undefined) return true;
+  const i0 = 2 * (key0 % LEVEL_KEY);
+  const i1 = 2 * (key1 % LEVEL_KEY);
+  const low = Math.min(ranges0[i0], ranges1[i1]);
+  const high = Math.max(ranges0[i0 + 1], ranges1[i1 + 1]);
+  return rangeMayBeOpaque(skip.opaqueAhead, low, high, valueRange);
 }
 
 /** The first positive root of the ellipsoid (height 0): where the globe stops the ray, as the GPU's globe depth does. */
@@ -200,12 +300,7 @@ export function marchRay(
   let anchorT1 = 0;
   let anchorV1 = 0;
   let taken = 0;
-  // The twin's cells are the drawn level's: where coarser bricks draw parts of the view (volume.pages) it takes every
-  // sample instead, which gives the same image.
-  const skip =
-    settings.interpolation === "hybrid" || settings.emptySpace?.volume.pages !== undefined
-      ? undefined
-      : settings.emptySpace;
+  const skip = settings.interpolation === "hybrid" ? undefined : settings.emptySpace;
   const cells = cellGridSize(layout.size, scratchCells);
   const [nx, ny, nz] = layout.size;
   let cell0 = -1;
@@ -227,14 +322,12 @@ export function marchRay(
       here1[0] = p[2] * nx;
       here1[1] = p[3] * ny;
       here0[2] = here1[2] = uvw[2] * nz;
-      const c0 = cellIndex(here0[0], here0[1], here0[2], cells);
-      const c1 = cellIndex(here1[0], here1[1], here1[2], cells);
+      const c0 = stepCellOf(skip.volume, 0, here0, cells, cellTexels0);
+      const c1 = stepCellOf(skip.volume, 1, here1, cells, cellTexels1);
       if (c0 !== cell0 || c1 !== cell1) {
         cell0 = c0;
         cell1 = c1;
-        const low = Math.min(skip.ranges0[2 * c0], skip.ranges1[2 * c1]);
-        const high = Math.max(skip.ranges0[2 * c0 + 1], skip.ranges1[2 * c1 + 1]);
-        empty = !rangeMayBeOpaque(skip.opaqueAhead, low, high, settings.valueRange);
+        empty = !cellsMayBeOpaque(skip, c0, c1, settings.valueRange);
       }
       let ahead = 0;
       if (empty && previous >= 0) {
@@ -243,7 +336,7 @@ export function marchRay(
           speed0[axis] = (here0[axis] - last0[axis]) / gap;
           speed1[axis] = (here1[axis] - last1[axis]) / gap;
         }
-        const inCell = Math.min(samplesInCell(here0, speed0), samplesInCell(here1, speed1));
+        const inCell = Math.min(samplesInCell(here0, speed0, cellTexels0), samplesInCell(here1, speed1, cellTexels1));
         ahead = Math.floor(Math.min(inCell, count)) - 1;
       }
       last0.set(here0);

@@ -77,6 +77,23 @@ export function sampleNearest(volume: VolumeValues, u: number, v: number, w: num
 }
 
 /**
+ * The page (drawn-level brick, row by row) holding the drawn-level texel position (x, y) of a level of `size`,
+ * clamped onto the level as glsl/common/bricks.chunk.glsl's pageOf clamps it.
+ */
+export function pageIndexAt(size: VolumeValues["size"], x: number, y: number): number {
+  const [nx, ny] = size;
+  const across = Math.ceil(nx / BRICK_COLUMNS);
+  const px = Math.min(Math.floor(Math.min(Math.max(x, 0), nx) / BRICK_COLUMNS), across - 1);
+  const py = Math.min(Math.floor(Math.min(Math.max(y, 0), ny) / BRICK_COLUMNS), Math.ceil(ny / BRICK_COLUMNS) - 1);
+  return py * across + px;
+}
+
+/** The level drawing the drawn-level texel position (x, y) at a step, as the GPU's page table says; −1: no brick. */
+export function pageLevelAt(pages: BrickPages, size: VolumeValues["size"], step: 0 | 1, x: number, y: number): number {
+  return (step === 0 ? pages.levels0 : pages.levels1)[pageIndexAt(size, x, y)];
+}
+
+/**
  * Where a step reads (u, v) of the drawn level: into `scratchRead` the values, their size and the point in their
  * level's texture coordinates (the drawn level's own, or the coarser level its brick says, as the GPU's page table
  * maps it); false where no brick draws it.
@@ -92,10 +109,7 @@ function readOf(volume: VolumeValues, step: 0 | 1, u: number, v: number): boolea
   const [nx, ny] = volume.size;
   const x = Math.min(Math.max(u * nx, 0), nx);
   const y = Math.min(Math.max(v * ny, 0), ny);
-  const across = Math.ceil(nx / BRICK_COLUMNS);
-  const px = Math.min(Math.floor(x / BRICK_COLUMNS), across - 1);
-  const py = Math.min(Math.floor(y / BRICK_COLUMNS), Math.ceil(ny / BRICK_COLUMNS) - 1);
-  const level = (step === 0 ? pages.levels0 : pages.levels1)[py * across + px];
+  const level = pageLevelAt(pages, volume.size, step, x, y);
   if (level < 0) return false;
   if (level === pages.drawnLevel) return true;
   const scale = 2 ** (level - pages.drawnLevel);

@@ -5,7 +5,13 @@
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
 import { bareViewer, readCanvas, waitForVolume } from "/test/support/page/viewer.js";
-import { forEveryPixelRay, layoutOf, marchSettingsOf, volumeValuesOf } from "/test/support/page/cpu-twin.js";
+import {
+  emptySpaceOf,
+  forEveryPixelRay,
+  layoutOf,
+  marchSettingsOf,
+  volumeValuesOf,
+} from "/test/support/page/cpu-twin.js";
 import { createFrameTimer, median, overEmpty, rendererName } from "/test/bench/shared/frame-timer.js";
 import { rmse } from "/test/bench/shared/image-metrics.js";
 
@@ -23,10 +29,6 @@ export async function runEmptySpace(spec) {
   const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.base }));
   const textures = await waitForVolume(viewer, field, volume.variable);
   const values = await volumeValuesOf(field, volume.variable, textures);
-  // The cell ranges the GPU's bricks hold (R16F rounding slack included), for the twin's skipping.
-  const slack = 2 ** -11;
-  const ranges0 = CesiumTyphoon.levelCellRanges(values.values0, values.size, slack);
-  const ranges1 = CesiumTyphoon.levelCellRanges(values.values1, values.size, slack);
   const source = CesiumTyphoon.volumeSource(values);
   const layout = layoutOf(viewer, field, volume, textures);
   const render = () => viewer.render();
@@ -41,16 +43,7 @@ export async function runEmptySpace(spec) {
 
   /** Samples of a frame on every pixel, from the CPU twin, with or without skipping. */
   const samplesPerFrame = (skip) => {
-    const settings = marchSettingsOf(volume, {
-      emptySpace: skip
-        ? {
-            ranges0,
-            ranges1,
-            opaqueAhead: CesiumTyphoon.buildOpaqueAhead(volume.transferFunctionTable, new Uint16Array(256)),
-            volume: values,
-          }
-        : undefined,
-    });
+    const settings = marchSettingsOf(volume, { emptySpace: skip ? emptySpaceOf(field, values, volume) : undefined });
     const pixel = new Float64Array(4);
     let samples = 0;
     forEveryPixelRay(viewer.camera, spec.width, spec.height, 1, (_x, _y, ray) => {

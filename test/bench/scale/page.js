@@ -1,11 +1,13 @@
 // Browser side of the scale benchmark: the volume and 4,096 particles over one tile set, seen from one camera,
 // until the field holds steady; then the frame cost, the field's resident bytes and bricks, the level drawn at the
-// storm and the samples the volume takes per frame (the CPU twin, on every 4th pixel of every 4th row).
+// storm and the samples the volume takes per frame (the CPU twin, skipping as the GPU does, on every 4th pixel of every
+// 4th row).
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
-import { bareViewer, waitForVolume } from "/test/support/page/viewer.js";
+import { bareViewer, renderUntilFieldSteady, waitForVolume } from "/test/support/page/viewer.js";
 import { createFrameTimer } from "/test/bench/shared/frame-timer.js";
 import {
+  emptySpaceOf,
   forEveryPixelRay,
   layoutOf,
   levelsDrawn,
@@ -28,7 +30,7 @@ function levelAt(textures, longitudeDeg, latitudeDeg) {
 }
 
 /**
- * @param {{ manifest: string, width: number, height: number, time: string, camera: object, repeats: number,
+ * @param {{ manifest: string, width: number, height: number, time: string, camera: object, volume: object, repeats: number,
  *   storm: [number, number], maximumScreenSpaceError: number }} spec
  */
 export async function runScaleView(spec) {
@@ -42,19 +44,13 @@ export async function runScaleView(spec) {
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest, {
     maximumScreenSpaceError: spec.maximumScreenSpaceError,
   });
-  const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, valueRange: [0, 50] }));
+  const volume = viewer.scene.primitives.add(
+    new CesiumTyphoon.TyphoonVolumePrimitive({ field, valueRange: [0, 50], ...spec.volume }),
+  );
   viewer.scene.primitives.add(new CesiumTyphoon.WindParticlePrimitive({ field, particleCount: 4096 }));
   await waitForVolume(viewer, field, "speed");
-  // Steady: the same resident bytes for 40 frames in a row (tiles of the view stream in over frames, and an atlas
-  // larger than the view needs shrinks after 30).
-  let last = -1;
-  for (let steady = 0, i = 0; steady < 40 && i < 600; i++) {
-    viewer.render();
-    await new Promise((resolve) => setTimeout(resolve, 20));
-    const bytes = field.residentBytes.gpu + field.residentBytes.cpu;
-    steady = bytes === last ? steady + 1 : 0;
-    last = bytes;
-  }
+  // Tiles of the view stream in over frames, and an atlas larger than the view needs shrinks after a while.
+  await renderUntilFieldSteady(viewer, field);
   const frame = await timer.median(render, spec.repeats);
   const textures = field.getVolumeTextures(viewer.scene.frameState, "speed", viewer.clock.currentTime);
   const result = {
@@ -69,9 +65,11 @@ export async function runScaleView(spec) {
     glError: gl.getError(),
   };
   // Samples per frame from the CPU twin on every 4th pixel of every 4th row, times 16.
-  const source = CesiumTyphoon.volumeSource(await volumeValuesOf(field, volume.variable, textures));
+  const values = await volumeValuesOf(field, volume.variable, textures);
+  const source = CesiumTyphoon.volumeSource(values);
   const layout = layoutOf(viewer, field, volume, textures);
-  const settings = marchSettingsOf(volume);
+  // Skipping as the GPU skips: clear cells and pages with no brick are passed over.
+  const settings = marchSettingsOf(volume, { emptySpace: emptySpaceOf(field, values, volume) });
   const pixel = new Float64Array(4);
   let samples = 0;
   forEveryPixelRay(viewer.camera, spec.width, spec.height, 4, (_x, _y, ray) => {

@@ -2,7 +2,8 @@
 // npm run bench:scale: the work per frame follows the view, not the data set. Three tile sets: the sample domain
 // (25° × 20°), a global 0.25° set of 6 levels, and a global 0.25° set of ERA5's 37 pressure levels, hourly (two hours,
 // made by `typhoon-tiles synth` and `build` at run time into .tmp/, never committed: about 1 GB of NetCDF). Each is
-// seen at the storm (oblique, 1,600 km), across the antimeridian and from 20,000 km, with the volume and 4,096
+// seen at the storm (oblique, 1,600 km; and again with the volume clipped to the sample's heights), across the
+// antimeridian and from 20,000 km, with the volume and 4,096
 // particles at 160×120: the field's resident GPU and CPU bytes, bricks resident and wanted, the levels drawn and the
 // one at the storm, the volume's samples per frame and the frame cost. Writes docs/bench/scale.json and scale.md.
 // `--only sample|global|era5` runs one set.
@@ -18,8 +19,15 @@ import { writeMarkdown } from "../shared/markdown.js";
 const OUT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../../docs/bench");
 /** Hato's centre near the bench's time (2017-08-23 00:00 UTC), for the level drawn there. */
 const STORM = [116.5, 20.5];
+/** The sample's top level (200 hPa), m: the storm view again with the volume clipped to the sample's heights. */
+const SAMPLE_TOP_M = 11_784;
 const VIEWS = [
   { name: "at the storm", camera: { longitude: 116.5, latitude: 7.5, height: 1_600_000, pitch: -45 } },
+  {
+    name: "at the storm, 0–11.8 km drawn",
+    camera: { longitude: 116.5, latitude: 7.5, height: 1_600_000, pitch: -45 },
+    volume: { clip: { maximumHeightM: SAMPLE_TOP_M } },
+  },
   { name: "across the antimeridian", camera: { longitude: 180, latitude: 15, height: 3_000_000, pitch: -50 } },
   { name: "from 20,000 km", camera: { longitude: 116.5, latitude: 20.5, height: 20_000_000, pitch: -90 } },
 ];
@@ -86,6 +94,7 @@ try {
           height: 120,
           time: "2017-08-23T00:00:00Z",
           camera: view.camera,
+          volume: view.volume ?? {},
           repeats: 3,
           storm: STORM,
           maximumScreenSpaceError: SCREEN_SPACE_ERROR,
@@ -111,7 +120,8 @@ await writeMarkdown(path.join(OUT, "scale.md"), [
   "the volume and the particles together (speed, u, v; both bracketing steps); bricks are those on the GPU and those",
   "the frame wants (per variable and step, with their ancestors). Levels count from 0, the coarsest. Samples per",
   "frame are the volume's, from the CPU twin on every 16th pixel. Frame cost is the wall time of a forced render",
-  "minus the empty scene's, median of three.",
+  "minus the empty scene's, median of three. The second storm view clips the volume to the sample's heights (up to",
+  "200 hPa): the ERA5-like set's 37 levels reach 1 hPa, 48 km, drawn 1,434 km thick at the default 30× exaggeration.",
   "",
   "| tile set | view | levels drawn (of) | level at the storm | field GPU MB | field CPU MB | bricks resident / wanted | samples per frame | frame cost ms |",
   "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",

@@ -4,7 +4,13 @@
 // function and compositing) and returns per-mode error statistics.
 /* global Cesium, CesiumTyphoon */
 import { setView } from "/examples/shared/offline-viewer.js";
-import { bareViewer, readCanvas, sceneModeOptions, waitForVolume } from "/test/support/page/viewer.js";
+import {
+  bareViewer,
+  readCanvas,
+  renderUntilFieldSteady,
+  sceneModeOptions,
+  waitForVolume,
+} from "/test/support/page/viewer.js";
 import { layoutOf, levelsDrawn, marchSettingsOf, pixelRays, volumeValuesOf } from "/test/support/page/cpu-twin.js";
 
 /** Per-pixel RGB differences (0–255) between the GPU image and the CPU's premultiplied image over black. */
@@ -23,6 +29,13 @@ function compare(gpu, cpu) {
     if (worst > 8) over8++;
   }
   return { max, mean: sum / pixels, over8Ratio: over8 / pixels, coveredRatio: covered / pixels };
+}
+
+/** Throws unless the page tables the GPU drew with hold the levels `copied` (both steps' pageLevels, copied). */
+function checkSamePages(textures, copied) {
+  const same = (now, then) => now.length === then.length && now.every((l, i) => l === then[i]);
+  if (!same(textures.pageLevels0, copied[0]) || !same(textures.pageLevels1, copied[1]))
+    throw new Error("the page tables changed between the twin's copy and the GPU's frame");
 }
 
 /** The motion "motion" blending would use for this pair, in the level texture's coordinates, whatever the field's mode. */
@@ -46,18 +59,24 @@ export async function runReference(spec) {
   const viewer = bareViewer(spec.width, spec.height, sceneModeOptions(spec));
   viewer.clock.currentTime = Cesium.JulianDate.fromIso8601(spec.time);
   setView(viewer, spec.camera);
+  const scene = viewer.scene;
   const field = await CesiumTyphoon.TyphoonField.fromUrl(spec.manifest, spec.field);
   const volume = viewer.scene.primitives.add(new CesiumTyphoon.TyphoonVolumePrimitive({ field, ...spec.volume }));
-  const textures = await waitForVolume(viewer, field, volume.variable);
+  await waitForVolume(viewer, field, volume.variable);
+  // Every brick the view wants on the GPU, and no atlas about to shrink, before the twin copies the page tables: a
+  // brick arriving or gathered again between the copy and the GPU's frame would have the two read different levels
+  // there (a parent draws while a brick loads).
+  await renderUntilFieldSteady(viewer, field);
+  const textures = field.getVolumeTextures(scene.frameState, volume.variable, viewer.clock.currentTime);
   const { level, weight } = textures;
   const size = [...textures.size];
   const levelsUsed = levelsDrawn(textures);
   // What the twin reads: both steps, their storm motion in the level texture's coordinates ("motion" blending;
   // inactive: linear), and the coarser levels the page tables draw from.
+  const pagesCopied = [Int8Array.from(textures.pageLevels0), Int8Array.from(textures.pageLevels1)];
   const values = await volumeValuesOf(field, volume.variable, textures);
   const layout = layoutOf(viewer, field, volume, textures);
   const motionActive = values.motion.active;
-  const scene = viewer.scene;
   const rayAt = pixelRays(viewer.camera);
   // 2D and Columbus view: the rays are in map coordinates, and the twin marches the map's box.
   const onMap = (spec.sceneMode ?? "3D") !== "3D";
@@ -76,6 +95,7 @@ export async function runReference(spec) {
     const frameMs = performance.now() - start;
     const gpu = readCanvas(viewer);
     images[mode] = gpu;
+    checkSamePages(textures, pagesCopied);
     const settings = marchSettingsOf(volume, { interpolation: mode });
     const cpu = CesiumTyphoon.renderReferenceImage(
       spec.width,

@@ -154,6 +154,26 @@ describe.each([
     undefined,
     { level: 0 },
   ],
+  // Near bricks at the finest level, far ones at level 0, side by side across the level-0 brick edge at 123.75° E
+  // (each level-0 brick is 64°: the near one is refined, the far one is not): reads through a coarser brick, and
+  // across the edge between levels, match the twin reading the level each brick's page says, the GPU skipping empty
+  // space in the bricks of both levels. A page table read without its level's scale fails it (mean 25).
+  [
+    "near bricks fine, far bricks coarse",
+    "bricks",
+    { longitude: 117, latitude: -10, height: 0.7e6, heading: 90, pitch: -50 },
+    {
+      clip: { west: 110, east: 135, south: -25, north: 5 },
+      // Clear below 20 m/s: the fronts stand out, and empty-space skipping reads the coarser bricks' cells too.
+      opacityStops: [
+        { position: 0, opacity: 0 },
+        { position: 0.5, opacity: 0 },
+        { position: 1, opacity: 0.5 },
+      ],
+    },
+    undefined,
+    { field: { maximumScreenSpaceError: 12 }, level: 1, levelsUsed: [0, 1] },
+  ],
 ])("GPU matches the CPU reference: %s", (name, tiles, camera, extra, controlClip, setting) => {
   let result;
   beforeAll(async () => {

@@ -66,8 +66,8 @@ export function forEveryPixelRay(camera, width, height, every, visit) {
 /**
  * What the CPU twin reads for `textures` (field.getVolumeTextures), as CesiumTyphoon.VolumeValues: both steps of the
  * drawn level, the blend weight, the storm motion in the level's texture coordinates and, where the page tables draw
- * bricks of coarser levels, those levels too (`pages`, as CesiumTyphoon.BrickPages; absent when the drawn level draws
- * every brick), loaded from the field's tiles. The page tables are copied first: they follow the view.
+ * bricks of coarser levels or none (missing there), the pages with those levels (`pages`, as CesiumTyphoon.BrickPages;
+ * absent when the drawn level draws every brick), loaded from the field's tiles. The page tables are copied first: they follow the view.
  */
 export async function volumeValuesOf(field, variable, textures) {
   const { level, timeIndex0, timeIndex1 } = textures;
@@ -86,8 +86,10 @@ export async function volumeValuesOf(field, variable, textures) {
     motion,
     pages: undefined,
   };
+  // Pages are needed where some brick of the view is drawn by a coarser level or by none (read as missing).
   const coarser = levelsDrawn(textures).filter((l) => l !== level);
-  if (coarser.length === 0) return values;
+  const whole = [...levels0, ...levels1].every((l) => l === level);
+  if (whole) return values;
   const sizes = field.manifest.tiles.levels.map((l) => [
     l.longitude.count,
     l.latitude.count,
@@ -99,6 +101,32 @@ export async function volumeValuesOf(field, variable, textures) {
     values.pages.values1[l] = await field.loadVolume(variable, timeIndex1, l);
   }
   return values;
+}
+
+/**
+ * What the CPU twin's empty-space skipping reads for `values` (from volumeValuesOf) of `field` under `volume`'s
+ * transfer function, as CesiumTyphoon's EmptySpace: the cell ranges of the drawn level and of each coarser level a
+ * page draws, with the GPU's R16F rounding as slack, as the GPU's range atlases hold them. Undefined where the table
+ * leaves no cell clear (`mayHaveEmptyCells`, as the primitive decides): the GPU's shader then has no check and skips
+ * nothing.
+ */
+export function emptySpaceOf(field, values, volume) {
+  const opaqueAhead = CesiumTyphoon.buildOpaqueAhead(volume.transferFunctionTable, new Uint16Array(256));
+  const meta = field.variables[volume.variable];
+  if (!CesiumTyphoon.mayHaveEmptyCells(opaqueAhead, meta.min, meta.max, volume.valueRange)) return undefined;
+  const slack = 2 ** -11;
+  const rangesOf = (levelValues, size) => CesiumTyphoon.levelCellRanges(levelValues, size, slack);
+  const emptySpace = {
+    ranges0: rangesOf(values.values0, values.size),
+    ranges1: rangesOf(values.values1, values.size),
+    opaqueAhead,
+    volume: values,
+  };
+  const pages = values.pages;
+  if (pages === undefined) return emptySpace;
+  emptySpace.pageRanges0 = pages.values0.map((v, level) => v && rangesOf(v, pages.sizes[level]));
+  emptySpace.pageRanges1 = pages.values1.map((v, level) => v && rangesOf(v, pages.sizes[level]));
+  return emptySpace;
 }
 
 /** The levels `textures`' page tables draw from (either step), ascending. */

@@ -4,7 +4,7 @@
 // that reads its pixels back needs. Also: the viewer with nothing but what a test adds (`bareViewer`), one whose
 // picture does not follow the clock (`steadyViewer`), the canvas read back, and waiting for the volume's first
 // textures.
-/* global Cesium */
+/* global Cesium, CesiumTyphoon */
 import { createOfflineViewer, setView } from "/examples/shared/offline-viewer.js";
 
 /**
@@ -156,6 +156,24 @@ export async function renderUntilFieldLoaded(viewer, field, renderFrame = () => 
     await wait(20);
   }
   throw new Error(`the field's tiles still loading after ${maxFrames} frames`);
+}
+
+/**
+ * Renders until the field holds steady: its tiles loaded and its resident GPU and CPU bytes unchanged for longer than
+ * an atlas waits before it shrinks (a shrink gathers every brick again, and a parent may draw meanwhile), so that
+ * the page tables a test copies are those of the frames it then renders. Throws after `maxFrames`.
+ */
+export async function renderUntilFieldSteady(viewer, field, renderFrame = () => viewer.render(), maxFrames = 600) {
+  let last = -1;
+  for (let steady = 0, frame = 0; frame < maxFrames; frame++) {
+    renderFrame();
+    const bytes = field.residentBytes.gpu + field.residentBytes.cpu;
+    steady = bytes === last && field.tilesLoaded ? steady + 1 : 0;
+    if (steady > CesiumTyphoon.BRICK_ATLAS_SHRINK_FRAMES) return frame + 1;
+    last = bytes;
+    await wait(20);
+  }
+  throw new Error(`the field still changing after ${maxFrames} frames`);
 }
 
 /** Renders until the field hands out textures for the clock's time (tiles stream in over frames). */

@@ -3,7 +3,13 @@
 // the full march does, with fewer samples. Where the one-texel border is left out of the ranges, skipping loses
 // opacity next to cell faces: the border is what makes it exact.
 import { addTileToRanges, CELL_TEXELS, createCellRanges } from "../../../../lib/field/cellRanges";
-import { marchRay, samplesInCell, volumeSource, type MarchSettings } from "../../../../lib/volume/cpuRayCaster";
+import {
+  marchRay,
+  samplesInCell,
+  volumeSource,
+  type EmptySpace,
+  type MarchSettings,
+} from "../../../../lib/volume/cpuRayCaster";
 import { sampleTrilinear, type VolumeValues } from "../../../../lib/volume/cpuSampling";
 import { cartesianFromGeodetic, type Ray } from "../../../../lib/volume/shellGeometry";
 import {
@@ -14,29 +20,35 @@ import {
 } from "../../../../lib/volume/transferFunction";
 import { createLayout, updateLayout } from "../../../../lib/volume/volumeLayout";
 import { TRANSFER_FUNCTION_SIZE } from "../../../../lib/volume/volumeTypes";
+import { BRICK_COLUMNS } from "../../../../lib/field/brickLayout";
 
 const D = Math.PI / 180;
 const size: [number, number, number] = [40, 32, 8];
 const heights = [0, 500, 1000, 2000, 3000, 5000, 8000, 12000];
 const bounds = { west: 110, south: 10, east: 130, north: 26, minimumHeightM: 0, maximumHeightM: 12000 };
 
-/** Calm air (5 m/s) with a storm of up to 60 m/s around texel (22, 14), and values given by `f` elsewhere. */
-function stormValues(center: [number, number]): Float32Array {
-  const values = new Float32Array(size[0] * size[1] * size[2]);
-  for (let k = 0; k < size[2]; k++)
-    for (let j = 0; j < size[1]; j++)
-      for (let i = 0; i < size[0]; i++) {
+/**
+ * Calm air (5 m/s) with a storm of up to 60 m/s around texel `center` of a level of `levelSize` texels, its width in
+ * proportion to the level's.
+ */
+function stormValues(center: [number, number], levelSize: readonly number[] = size): Float32Array {
+  const [nx, ny, nz] = levelSize;
+  const spread = 12 * (nx / size[0]) ** 2;
+  const values = new Float32Array(nx * ny * nz);
+  for (let k = 0; k < nz; k++)
+    for (let j = 0; j < ny; j++)
+      for (let i = 0; i < nx; i++) {
         const r2 = (i - center[0]) ** 2 + (j - center[1]) ** 2;
-        values[i + size[0] * (j + size[1] * k)] = 5 + 55 * Math.exp(-r2 / 12) * (1 - k / 10);
+        values[i + nx * (j + ny * k)] = 5 + 55 * Math.exp(-r2 / spread) * (1 - k / 10);
       }
   return values;
 }
 
-function rangesOf(values: Float32Array, border: boolean): Float32Array {
-  const ranges = createCellRanges(size);
-  const placement = { column0: 0, row0: 0, width: size[0], height: size[1], depth: size[2] };
+function rangesOf(values: Float32Array, border: boolean, levelSize: readonly number[] = size): Float32Array {
+  const ranges = createCellRanges(levelSize);
+  const placement = { column0: 0, row0: 0, width: levelSize[0], height: levelSize[1], depth: levelSize[2] };
   if (border) {
-    addTileToRanges(ranges, size, values, placement, 0);
+    addTileToRanges(ranges, levelSize, values, placement, 0);
     return ranges;
   }
   // The ranges of each cell's own texels only (the mistake the border prevents).
@@ -211,5 +223,86 @@ describe("a march that skips empty space", () => {
     }
     console.log(`ranges without the border: worst opacity lost ${worst.toFixed(4)}`);
     expect(worst).toBeGreaterThan(0.001);
+  });
+});
+
+describe("a march through bricks of several levels that skips empty space", () => {
+  // The drawn level (1) is two bricks wide; level 0 is half its size. The storm sits in the west brick, weaker air
+  // with a second, coarser storm in the east one.
+  const fine: [number, number, number] = [2 * BRICK_COLUMNS, BRICK_COLUMNS, 8];
+  const coarse: [number, number, number] = [BRICK_COLUMNS, BRICK_COLUMNS / 2, 8];
+  const fineLayout = createLayout();
+  updateLayout(fineLayout, bounds, fine, heights, {}, 30, 1, 0);
+  const values0 = [stormValues([48, 18], coarse), stormValues([60, 35], fine)];
+  const values1 = [stormValues([49, 18], coarse), stormValues([61, 36], fine)];
+
+  function bricked(levels: number[]): { volume: VolumeValues; emptySpace: EmptySpace } {
+    const pages = {
+      levels0: Int8Array.from(levels),
+      levels1: Int8Array.from(levels),
+      drawnLevel: 1,
+      values0,
+      values1,
+      sizes: [coarse, fine] as const,
+    };
+    const volume: VolumeValues = { values0: values0[1], values1: values1[1], weight: 0.4, size: fine, pages };
+    const emptySpace = {
+      ranges0: rangesOf(values0[1], true, fine),
+      ranges1: rangesOf(values1[1], true, fine),
+      pageRanges0: [rangesOf(values0[0], true, coarse)],
+      pageRanges1: [rangesOf(values1[0], true, coarse)],
+      opaqueAhead,
+      volume,
+    };
+    return { volume, emptySpace };
+  }
+
+  /** Samples of the full and the skipping march over the fan of rays, checking that both composite the same. */
+  function march(levels: number[]): { full: number; skipped: number; drawn: number } {
+    const { volume, emptySpace } = bricked(levels);
+    const source = volumeSource(volume);
+    const full = new Float64Array(4);
+    const skippedPixel = new Float64Array(4);
+    const counts = { full: 0, skipped: 0, drawn: 0 };
+    for (const ray of rays()) {
+      counts.full += marchRay(ray, fineLayout, source, settings(), full);
+      counts.skipped += marchRay(ray, fineLayout, source, settings(emptySpace), skippedPixel);
+      for (let c = 0; c < 4; c++) expect(skippedPixel[c]).toBeCloseTo(full[c], 12);
+      if (full[3] > 0.05) counts.drawn++;
+    }
+    return counts;
+  }
+
+  test("a coarser level's larger cells are skipped and the image is the full march's", () => {
+    const counts = march([1, 0]);
+    console.log(`bricks of levels 1 and 0: ${counts.skipped} samples against ${counts.full} (${counts.drawn} drawn)`);
+    expect(counts.drawn).toBeGreaterThan(5);
+    expect(counts.skipped).toBeLessThan(counts.full / 2);
+  });
+
+  test("a page with no brick is passed over whole: no value is read where no page has one", () => {
+    const half = march([1, -1]);
+    const none = march([-1, -1]);
+    console.log(`east page absent: ${half.skipped} of ${half.full}; no page: ${none.skipped} of ${none.full}`);
+    expect(half.drawn).toBeGreaterThan(5);
+    expect(half.skipped).toBeLessThan(march([1, 0]).skipped);
+    expect(none.drawn).toBe(0);
+    expect(none.skipped).toBe(0);
+  });
+
+  test("without a coarser level's own ranges its cells are all marched, the image unchanged", () => {
+    const { volume, emptySpace } = bricked([1, 0]);
+    const withoutCoarse = { ...emptySpace, pageRanges0: undefined, pageRanges1: undefined };
+    const source = volumeSource(volume);
+    const pixel = new Float64Array(4);
+    const reference = new Float64Array(4);
+    let withRanges = 0;
+    let without = 0;
+    for (const ray of rays()) {
+      withRanges += marchRay(ray, fineLayout, source, settings(emptySpace), reference);
+      without += marchRay(ray, fineLayout, source, settings(withoutCoarse), pixel);
+      for (let c = 0; c < 4; c++) expect(pixel[c]).toBeCloseTo(reference[c], 12);
+    }
+    expect(without).toBeGreaterThan(withRanges);
   });
 });
