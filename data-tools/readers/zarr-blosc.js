@@ -1,7 +1,8 @@
 // @ts-check
 // The Blosc codec (zarr-python 2's default compressor, common in stores written by xarray) decoded in JavaScript for its
-// common inner compressors, LZ4 and zlib (Node's native zlib), with byte shuffle: straight into one
-// output buffer, so decoding a 154 MB chunk costs its compressed and decoded bytes and no more.
+// common inner compressors, LZ4 and zlib (Node's native zlib), with byte shuffle: as the bytes arrive, straight
+// into one output buffer, or block by block to a sink that keeps only what it needs (zarr.js: a crop of a 154 MB
+// chunk costs one block).
 // Other inner compressors (zstd, blosclz, snappy) and bit shuffle go to numcodecs' WebAssembly
 // build of c-blosc, which is correct but keeps a heap of both sizes for the rest of the run.
 // The frame is c-blosc 1.x's (README_HEADER.rst): a 16-byte header, block offsets, then each block
@@ -60,11 +61,37 @@ export function decodeBloscStream(parts, allocate) {
 }
 
 /**
+ * Decodes a Blosc frame arriving in parts block by block, handing each decoded block to `onBlock` (its first byte's
+ * offset in the decoded data, its bytes, valid only during the call) instead of building the whole: a reader that
+ * needs part of a chunk holds one block, not the chunk. `begin` is told the decoded size first; a block for which
+ * `wants(start, size)` is false is passed over undecoded. False where the frame's compressor or filter is not one
+ * decoded here (the parts are then unread).
+ * @param {AsyncIterable<Uint8Array>} parts
+ * @param {(nbytes: number) => void} begin
+ * @param {(start: number, bytes: Uint8Array) => void} onBlock
+ * @param {(start: number, size: number) => boolean} [wants]
+ * @returns {Promise<boolean>}
+ */
+export async function decodeBloscStreamBlocks(parts, begin, onBlock, wants = () => true) {
+  const decoded = await decodeBlosc(streamSource(parts), undefined, { begin, onBlock, wants });
+  return decoded !== null;
+}
+
+/**
+ * @typedef {{
+ *   begin: (nbytes: number) => void,
+ *   onBlock: (start: number, bytes: Uint8Array) => void,
+ *   wants: (start: number, size: number) => boolean,
+ * }} BlockSink
+ */
+
+/**
  * @param {FrameSource} source
  * @param {(length: number) => Uint8Array} [allocate]
+ * @param {BlockSink} [sink] where the decoded blocks go instead of one output (then an empty array is returned)
  * @returns {Promise<Uint8Array | null>}
  */
-async function decodeBlosc(source, allocate = (length) => new Uint8Array(length)) {
+async function decodeBlosc(source, allocate = (length) => new Uint8Array(length), sink) {
   const header = await source.read(0, HEADER_BYTES);
   const view = new DataView(header.buffer, header.byteOffset, header.byteLength);
   const flags = header[2];
@@ -75,13 +102,19 @@ async function decodeBlosc(source, allocate = (length) => new Uint8Array(length)
   const format = flags >>> 5;
   const copied = (flags & FLAG_MEMCPYED) !== 0;
   if (!copied && ((format !== FORMAT_LZ4 && format !== FORMAT_ZLIB) || flags & FLAG_BITSHUFFLE)) return null;
+  sink?.begin(nbytes);
   if (copied) {
     if (cbytes < HEADER_BYTES + nbytes) throw new Error("Blosc frame ends inside its copied data");
+    const bytes = await source.read(HEADER_BYTES, HEADER_BYTES + nbytes);
+    if (sink) {
+      sink.onBlock(0, bytes);
+      return new Uint8Array(0);
+    }
     const out = allocate(nbytes);
-    out.set(await source.read(HEADER_BYTES, HEADER_BYTES + nbytes));
+    out.set(bytes);
     return out;
   }
-  if (nbytes === 0) return allocate(0);
+  if (nbytes === 0) return sink ? new Uint8Array(0) : allocate(0);
   if (blocksize === 0 || typesize === 0) throw new Error("Blosc frame has a zero block or type size");
   const blocks = Math.ceil(nbytes / blocksize);
   const firstBlockByte = HEADER_BYTES + 4 * blocks;
@@ -91,7 +124,8 @@ async function decodeBlosc(source, allocate = (length) => new Uint8Array(length)
   // Threads may have written the blocks out of order: visit them by position in the frame.
   const order = Array.from({ length: blocks }, (_, block) => ({ block, at: offsets.getInt32(4 * block, true) }));
   order.sort((a, b) => a.at - b.at);
-  const out = allocate(nbytes);
+  // With a sink, each block is decoded (and unshuffled) into a block of scratch and handed over.
+  const out = sink ? new Uint8Array(blocksize) : allocate(nbytes);
   const shuffled = (flags & FLAG_SHUFFLE) !== 0 && typesize > 1;
   const scratch = shuffled ? new Uint8Array(blocksize) : out;
   for (let index = 0; index < blocks; index++) {
@@ -102,7 +136,9 @@ async function decodeBlosc(source, allocate = (length) => new Uint8Array(length)
     const bytes = await source.read(at, end);
     const start = block * blocksize;
     const size = Math.min(blocksize, nbytes - start);
-    const target = shuffled ? scratch.subarray(0, size) : out.subarray(start, start + size);
+    if (sink && !sink.wants(start, size)) continue;
+    const outStart = sink ? 0 : start;
+    const target = shuffled ? scratch.subarray(0, size) : out.subarray(outStart, outStart + size);
     const splits =
       !(flags & FLAG_DONT_SPLIT) &&
       typesize <= MAX_SPLITS &&
@@ -111,9 +147,10 @@ async function decodeBlosc(source, allocate = (length) => new Uint8Array(length)
         ? typesize
         : 1;
     decodeBlock(bytes, block, format, splits, target);
-    if (shuffled) unshuffleInto(target, typesize, out, start);
+    if (shuffled) unshuffleInto(target, typesize, out, outStart);
+    sink?.onBlock(start, out.subarray(0, size));
   }
-  return out;
+  return sink ? new Uint8Array(0) : out;
 }
 
 /**

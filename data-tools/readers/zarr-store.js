@@ -7,7 +7,7 @@
 import { open, readdir } from "node:fs/promises";
 import path from "node:path";
 import { DataError } from "../errors.js";
-import { giveBack, takeBuffer } from "./buffer-pool.js";
+import { takeBuffer } from "./buffer-pool.js";
 
 /**
  * Each default can also be set by the environment (TYPHOON_TILES_HTTP_CONCURRENCY, _RETRIES, _TIMEOUT_MS,
@@ -44,7 +44,7 @@ import { giveBack, takeBuffer } from "./buffer-pool.js";
  * @property {(key: string, range: RangeQuery, context?: ReadContext) => Promise<Uint8Array | undefined>} getRange
  * @property {<T>(key: string, consume: (parts: AsyncIterable<Uint8Array>) => Promise<T>, context?: ReadContext) => Promise<T>} stream
  *   hands a chunk's bytes to `consume`: from a folder as they are read (a megabyte at a time, not the whole
- *   chunk); over HTTP in one pooled buffer, a connection lost midway retried from the start
+ *   chunk); over HTTP as they arrive, a connection lost midway retried from the start with a fresh consumer
  * @property {(prefix: string) => Promise<string[] | null>} list names directly under a key prefix; null where
  *   the store cannot be listed (HTTP)
  */
@@ -276,17 +276,19 @@ function httpSource(base, options) {
       await response.body?.cancel();
       return { status: response.status };
     }
-    const bytes = await body(response);
-    if (!consume) return { status: response.status, bytes };
-    // The body goes whole into a pooled buffer, then to the decoder: the next chunk reuses the buffer, so a
-    // chunk's compressed bytes need no new allocation (its parts as they arrive are dropped at once).
+    if (!consume) return { status: response.status, bytes: await body(response) };
+    // The body goes to the decoder as it arrives, each part dropped once decoded: a chunk's compressed bytes are
+    // never held whole (three 128 MB ARCO-ERA5 chunks in flight held whole were most of a build's memory). A
+    // connection lost midway fails the body's parts, and the request is retried with a fresh consumer.
     try {
-      return { status: response.status, consumed: { value: await consume(onePart(bytes)) } };
+      return { status: response.status, consumed: { value: await consume(bodyParts(response)) } };
     } catch (error) {
-      // The consumer's own failure (a corrupted chunk) is not the network's: no retry.
+      // Bytes that stopped arriving are retried; the consumer's own failure (a corrupted chunk) is not the
+      // network's: no retry.
+      if (error instanceof StreamBroken) throw error;
       throw new NotRetried(error);
     } finally {
-      giveBack(bytes);
+      await response.body?.cancel().catch(() => {});
     }
   }
 
@@ -359,11 +361,35 @@ function httpSource(base, options) {
 }
 
 /**
- * @param {Uint8Array} bytes
+ * A response's body as it arrives, checked against its Content-Length (the store's stream marks its failures
+ * StreamBroken).
+ * @param {Response} response
  * @returns {AsyncIterable<Uint8Array>}
  */
-async function* onePart(bytes) {
-  yield bytes;
+async function* bodyParts(response) {
+  const length = Number(response.headers.get("content-length"));
+  const checked = length > 0 && !response.headers.get("content-encoding");
+  let received = 0;
+  if (response.body) {
+    const iterator = /** @type {AsyncIterable<Uint8Array>} */ (/** @type {unknown} */ (response.body))[
+      Symbol.asyncIterator
+    ]();
+    try {
+      for (;;) {
+        const step = await iterator.next();
+        if (step.done) break;
+        received += step.value.length;
+        if (checked && received > length) throw new Error(`the body is longer than its Content-Length ${length}`);
+        yield step.value;
+      }
+    } finally {
+      // A consumer that stops early (a decoder needs no bytes past its frame) lets the rest of the body go.
+      await iterator.return?.();
+    }
+  }
+  if (checked && received !== length) {
+    throw new Error(`the body ended after ${received} of ${length} bytes`);
+  }
 }
 
 /** A consumer's error carried past the retry loop unchanged. */

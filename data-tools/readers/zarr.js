@@ -3,12 +3,13 @@
 // read through zarrita. A slab is read chunk by chunk: only the chunks it intersects are fetched,
 // a few at a time (as many as fit a budget of decoded bytes), and each is copied into the slab and
 // dropped. The chunks of the previous slab are kept while they fit the budget, because the next
-// read often needs them again (the second longitude run of a crop across 180°).
+// read often needs them again (the second longitude run of a crop across 180°). A chunk too large to
+// keep, of plain Blosc frames, is never held whole: its blocks inside the slab go straight into it.
 import * as zarr from "zarrita";
 import { DataError } from "../errors.js";
 import { ARRAY_TYPES, cOrderStrides } from "./array-types.js";
 import { emptyPool, giveBack, takeBuffer } from "./buffer-pool.js";
-import { BloscCodec, decodeBloscStream } from "./zarr-blosc.js";
+import { BloscCodec, decodeBloscStream, decodeBloscStreamBlocks } from "./zarr-blosc.js";
 import { zarrVariables } from "./zarr-metadata.js";
 import { openZarrStore } from "./zarr-store.js";
 
@@ -78,6 +79,8 @@ export async function openZarr(location, options = {}) {
     const worker = async () => {
       while (next < wanted.length) {
         const coords = wanted[next++];
+        // A chunk too large to keep, read as a stream, goes block by block straight into the slab.
+        if (keepable === 0 && (await streamedIntoSlab(location, store, found, coords, start, count, out))) continue;
         const held = kept.get(id(coords));
         const entry = held ?? (await fetchChunk(location, store, found, coords));
         copyIntersection(entry.chunk, coords, chunkShape, start, count, out);
@@ -165,6 +168,149 @@ async function streamedChunk(store, entry, coords, context) {
     bytes.byteLength / Type.BYTES_PER_ELEMENT,
   );
   return { data, shape: entry.array.chunks, stride: cOrderStrides(entry.array.chunks) };
+}
+
+/**
+ * Reads a chunk of plain Blosc frames as a stream and copies each decoded block's part inside the slab (start,
+ * count) into the slab, so that neither its compressed nor its decoded bytes are held whole (an ARCO-ERA5 chunk is
+ * 154 MB decoded; Hato's crop of it 1.8 MB); false where the frame's inner compressor is one only numcodecs decodes
+ * (the array is then read through zarrita from here on).
+ * @param {string} location
+ * @param {import("./zarr-store.js").ZarrStore} store
+ * @param {import("./zarr-metadata.js").ZarrArrayEntry} entry
+ * @param {number[]} coords
+ * @param {number[]} start
+ * @param {number[]} count
+ * @param {import("./types.js").TypedArray} out
+ * @returns {Promise<boolean>}
+ */
+async function streamedIntoSlab(location, store, entry, coords, start, count, out) {
+  if (!entry.streamedKey) return false;
+  const key = `/${entry.variable.name}/${entry.streamedKey(coords)}`;
+  const chunkShape = entry.array.chunks;
+  const Type = ARRAY_TYPES[entry.variable.type];
+  const expected = chunkShape.reduce((a, b) => a * b, 1) * Type.BYTES_PER_ELEMENT;
+  /** @type {import("./zarr-store.js").ReadContext} */
+  const context = {};
+  const begin = (/** @type {number} */ nbytes) => {
+    if (nbytes !== expected) {
+      const values = nbytes / Type.BYTES_PER_ELEMENT;
+      throw new DataError(
+        location,
+        `chunk "${context.key}" cannot be decoded (it gives ${values} values; its shape [${chunkShape}] holds ${expected / Type.BYTES_PER_ELEMENT})`,
+      );
+    }
+  };
+  const onBlock = (/** @type {number} */ byteStart, /** @type {Uint8Array} */ bytes) => {
+    if (byteStart % Type.BYTES_PER_ELEMENT !== 0 || bytes.byteLength % Type.BYTES_PER_ELEMENT !== 0) {
+      throw new Error(
+        `a block of ${bytes.byteLength} bytes at byte ${byteStart} splits a ${entry.variable.type} value`,
+      );
+    }
+    const values = new Type(
+      /** @type {ArrayBuffer} */ (bytes.buffer),
+      bytes.byteOffset,
+      bytes.byteLength / Type.BYTES_PER_ELEMENT,
+    );
+    copyRunIntersection(values, byteStart / Type.BYTES_PER_ELEMENT, coords, chunkShape, start, count, out);
+  };
+  const elementBytes = Type.BYTES_PER_ELEMENT;
+  // Blocks with nothing in the slab are not decoded (most of a global chunk, for a crop).
+  const wants = (/** @type {number} */ byteStart, /** @type {number} */ size) =>
+    runMeetsSlab(byteStart / elementBytes, Math.ceil(size / elementBytes), coords, chunkShape, start, count);
+  let decoded;
+  try {
+    decoded = await store.stream(key, (parts) => decodeBloscStreamBlocks(parts, begin, onBlock, wants), context);
+  } catch (error) {
+    if (error instanceof DataError) throw error;
+    const problem = error instanceof Error ? error.message : String(error);
+    throw new DataError(location, `chunk "${context.key ?? key}" cannot be decoded (${problem})`);
+  }
+  if (!decoded) entry.streamedKey = undefined;
+  return decoded;
+}
+
+/**
+ * Visits the rows (along the last axis) of a run of a chunk's elements, `length` of them from the chunk's element
+ * `first` on in C order, that lie in the slab (start, count), each cut to the slab: `visit(from, until, to)` gets the
+ * run's part [from, until) in chunk elements and where it goes in the slab; true from it stops the visit.
+ * @param {number} first
+ * @param {number} length
+ * @param {number[]} coords the chunk's grid coordinates
+ * @param {number[]} chunkShape
+ * @param {number[]} start
+ * @param {number[]} count
+ * @param {(from: number, until: number, to: number) => boolean | void} visit
+ */
+function forEachRowInSlab(first, length, coords, chunkShape, start, count, visit) {
+  const inner = chunkShape.length - 1;
+  const rowLength = chunkShape[inner];
+  const outStrides = cOrderStrides(count);
+  // The slab's columns along the last axis, in the chunk's own column numbers.
+  const columnLow = Math.max(0, start[inner] - coords[inner] * rowLength);
+  const columnHigh = Math.min(rowLength, start[inner] + count[inner] - coords[inner] * rowLength);
+  if (columnHigh <= columnLow) return;
+  const end = first + length;
+  for (let row = Math.floor(first / rowLength); row * rowLength < end; row++) {
+    // The row's index along the other axes, in the slab: outside it on any axis, the row is passed over.
+    let to = 0;
+    let rest = row;
+    let inside = true;
+    for (let axis = inner - 1; axis >= 0; axis--) {
+      const local = rest % chunkShape[axis];
+      rest = (rest - local) / chunkShape[axis];
+      const offset = coords[axis] * chunkShape[axis] + local - start[axis];
+      if (offset < 0 || offset >= count[axis]) {
+        inside = false;
+        break;
+      }
+      to += offset * outStrides[axis];
+    }
+    if (!inside) continue;
+    const rowStart = row * rowLength;
+    const from = Math.max(rowStart + columnLow, first);
+    const until = Math.min(rowStart + columnHigh, end);
+    if (until <= from) continue;
+    to += (coords[inner] * rowLength + from - rowStart - start[inner]) * outStrides[inner];
+    if (visit(from, until, to)) return;
+  }
+}
+
+/**
+ * Copies the part inside the slab (start, count) of a run of a chunk's values, `values` from the chunk's element
+ * `first` on in C order, into the slab.
+ * @param {import("./types.js").TypedArray} values
+ * @param {number} first
+ * @param {number[]} coords the chunk's grid coordinates
+ * @param {number[]} chunkShape
+ * @param {number[]} start
+ * @param {number[]} count
+ * @param {import("./types.js").TypedArray} out
+ */
+export function copyRunIntersection(values, first, coords, chunkShape, start, count, out) {
+  if (chunkShape.length === 0) {
+    if (values.length > 0) /** @type {any} */ (out)[0] = values[0];
+    return;
+  }
+  forEachRowInSlab(first, values.length, coords, chunkShape, start, count, (from, until, to) => {
+    /** @type {any} */ (out).set(values.subarray(from - first, until - first), to);
+  });
+}
+
+/**
+ * Whether any of a run of a chunk's elements (`length` from element `first` on, C order) lies in the slab.
+ * @param {number} first
+ * @param {number} length
+ * @param {number[]} coords
+ * @param {number[]} chunkShape
+ * @param {number[]} start
+ * @param {number[]} count
+ */
+export function runMeetsSlab(first, length, coords, chunkShape, start, count) {
+  if (chunkShape.length === 0) return length > 0;
+  let meets = false;
+  forEachRowInSlab(first, length, coords, chunkShape, start, count, () => (meets = true));
+  return meets;
 }
 
 /**

@@ -14,8 +14,8 @@ export const ARCO_LEVELS_HPA = [
   1, 2, 3, 5, 7, 10, 20, 30, 50, 70, 100, 125, 150, 175, 200, 225, 250, 300, 350, 400, 450, 500, 550, 600, 650, 700,
   750, 775, 800, 825, 850, 875, 900, 925, 950, 975, 1000,
 ];
-const NX = 1440;
-const NY = 721;
+/** ARCO-ERA5's grid step, degrees. */
+const ARCO_STEP = 0.25;
 const NZ = ARCO_LEVELS_HPA.length;
 const VARIABLES = [
   { name: "u_component_of_wind", long: "U component of wind", short: "u", units: "m s**-1" },
@@ -26,10 +26,13 @@ const BLOSC = { id: "blosc", cname: "lz4", clevel: 5, shuffle: 1, blocksize: 0 }
 
 /**
  * @param {string} store the folder to write (replaced)
- * @param {{ firstHour: Date, hours: number }} options
+ * @param {{ firstHour: Date, hours: number, step?: number }} options `step`: the grid's step, degrees (default
+ *   ARCO-ERA5's 0.25; a coarser one makes a smaller store of the same layout, for tests)
  * @returns {Promise<{ chunkBytes: number }>}
  */
-export async function writeArcoStore(store, { firstHour, hours }) {
+export async function writeArcoStore(store, { firstHour, hours, step = ARCO_STEP }) {
+  const grid = { nx: Math.round(360 / step), ny: Math.round(180 / step) + 1, step };
+  const { nx: NX, ny: NY } = grid;
   rmSync(store, { recursive: true, force: true });
   mkdirSync(store, { recursive: true });
   const hours1900 = (firstHour.getTime() - Date.UTC(1900, 0, 1)) / 3_600_000;
@@ -62,13 +65,13 @@ export async function writeArcoStore(store, { firstHour, hours }) {
   coordinate("level", ARCO_LEVELS_HPA, "int64", { long_name: "pressure_level", units: "millibars" });
   coordinate(
     "latitude",
-    Array.from({ length: NY }, (_, y) => 90 - 0.25 * y),
+    Array.from({ length: NY }, (_, y) => 90 - step * y),
     "float64",
     { units: "degrees_north" },
   );
   coordinate(
     "longitude",
-    Array.from({ length: NX }, (_, x) => 0.25 * x),
+    Array.from({ length: NX }, (_, x) => step * x),
     "float64",
     { units: "degrees_east" },
   );
@@ -86,7 +89,7 @@ export async function writeArcoStore(store, { firstHour, hours }) {
       "blosc",
     );
     for (let hour = 0; hour < hours; hour++) {
-      fillHour(chunk, index, hour, noise);
+      fillHour(chunk, index, hour, noise, grid);
       const encoded = new Uint8Array(await codec.encode(new Uint8Array(chunk.buffer)));
       chunkBytes += encoded.length;
       mkdirSync(path.join(store, variable.name, "c", String(hour), "0", "0"), { recursive: true });
@@ -112,17 +115,18 @@ export async function writeArcoStore(store, { firstHour, hours }) {
  * @param {number} variable 0 u, 1 v, 2 omega
  * @param {number} hour
  * @param {Float32Array} noise
+ * @param {{ nx: number, ny: number, step: number }} grid
  */
-function fillHour(chunk, variable, hour, noise) {
+function fillHour(chunk, variable, hour, noise, { nx: NX, ny: NY, step }) {
   // Hato's centre moves from 125° E, 19° N towards the west-north-west at about 5 m/s.
   const centreLon = 125 - 0.18 * hour;
   const centreLat = 19 + 0.05 * hour;
   const plane = new Float32Array(NX * NY);
   for (let y = 0; y < NY; y++) {
-    const lat = 90 - 0.25 * y;
+    const lat = 90 - step * y;
     const coslat = Math.cos((lat * Math.PI) / 180);
     for (let x = 0; x < NX; x++) {
-      const lon = 0.25 * x;
+      const lon = step * x;
       const dx = (lon - centreLon) * coslat;
       const dy = lat - centreLat;
       const r = Math.hypot(dx, dy) + 1e-6;

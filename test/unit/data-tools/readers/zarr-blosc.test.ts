@@ -2,7 +2,12 @@
 // compressors it leaves to numcodecs' WebAssembly build still decoded through the codec.
 import { readFileSync, readdirSync } from "node:fs";
 import { join } from "node:path";
-import { BloscCodec, decodeBloscFrame, decodeBloscStream } from "../../../../data-tools/readers/zarr-blosc.js";
+import {
+  BloscCodec,
+  decodeBloscFrame,
+  decodeBloscStream,
+  decodeBloscStreamBlocks,
+} from "../../../../data-tools/readers/zarr-blosc.js";
 import { fixture } from "./fixture-formulas.js";
 
 const FRAMES = fixture("zarr/blosc");
@@ -16,7 +21,7 @@ const frames = readdirSync(FRAMES).map((name) => {
 });
 
 test.each(frames.filter((frame) => ["lz4", "lz4hc", "zlib"].includes(frame.cname) && frame.shuffle !== "bitshuffle"))(
-  "$name decodes here, byte for byte (3 blocks of 4 KiB, the last partial)",
+  "$name decodes here, byte for byte (one block each; many in zarr-large-chunks.test.ts)",
   async ({ bytes, dtype }) => {
     expect(await decodeBloscFrame(bytes)).toEqual(expected(dtype));
     // The same frame arriving in parts of 1,000 bytes (as from a file or HTTP stream).
@@ -30,6 +35,23 @@ test.each(frames.filter((frame) => ["lz4", "lz4hc", "zlib"].includes(frame.cname
         })(),
       ),
     ).toEqual(expected(dtype));
+    // Block by block: each decoded block handed over at its offset, the whole told first.
+    const assembled = new Uint8Array(expected(dtype).length);
+    const sizes: number[] = [];
+    const decoded = await decodeBloscStreamBlocks(
+      (async function* () {
+        yield* parts;
+      })(),
+      (nbytes) => sizes.push(nbytes),
+      (start, block) => {
+        sizes.push(block.length);
+        assembled.set(block, start);
+      },
+    );
+    expect(decoded).toBe(true);
+    expect(sizes[0]).toBe(assembled.length);
+    expect(sizes.slice(1).reduce((a, b) => a + b, 0)).toBe(assembled.length);
+    expect(assembled).toEqual(expected(dtype));
   },
 );
 
