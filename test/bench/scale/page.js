@@ -72,10 +72,25 @@ export async function runScaleView(spec) {
   const settings = marchSettingsOf(volume, { emptySpace: emptySpaceOf(field, values, volume) });
   const pixel = new Float64Array(4);
   let samples = 0;
+  // And of the rays that meet the volume: their mean length inside it (to the ground) and the share that take the
+  // most samples a ray may (maximumSamples).
+  const interval = [0, 0];
+  let rays = 0;
+  let pathM = 0;
+  let atCap = 0;
   forEveryPixelRay(viewer.camera, spec.width, spec.height, 4, (_x, _y, ray) => {
-    samples += CesiumTyphoon.marchRay(ray, layout, source, settings, pixel);
+    const taken = CesiumTyphoon.marchRay(ray, layout, source, settings, pixel);
+    samples += taken;
+    if (!CesiumTyphoon.GLOBE_GEOMETRY.interval(ray, layout.box, interval)) return;
+    const exit = Math.min(interval[1], CesiumTyphoon.GLOBE_GEOMETRY.groundDistance(ray));
+    if (!(exit > interval[0])) return;
+    rays++;
+    pathM += exit - interval[0];
+    if (taken >= volume.maximumSamples) atCap++;
   });
   result.samplesPerFrame = samples * 16;
+  result.meanPathKm = rays > 0 ? pathM / rays / 1000 : 0;
+  result.raysAtSampleCap = rays > 0 ? atCap / rays : 0;
   field.destroy();
   viewer.destroy();
   return result;

@@ -119,17 +119,20 @@ await writeMarkdown(path.join(OUT, "scale.md"), [
   "the levels a 1280×960 canvas asks for at the default 16. GPU bytes are the field's bricks for",
   "the volume and the particles together (speed, u, v; both bracketing steps); bricks are those on the GPU and those",
   "the frame wants (per variable and step, with their ancestors). Levels count from 0, the coarsest. Samples per",
-  "frame are the volume's, from the CPU twin on every 16th pixel. Frame cost is the wall time of a forced render",
+  "frame are the volume's, from the CPU twin on every 16th pixel (skipping as the GPU does); of those pixels' rays",
+  "that meet the volume, the mean length inside it (to the ground) and the share that take `maximumSamples` (256).",
+  "Frame cost is the wall time of a forced render",
   "minus the empty scene's, median of three. The second storm view clips the volume to the sample's heights (up to",
   "200 hPa): the ERA5-like set's 37 levels reach 1 hPa, 48 km, drawn 1,434 km thick at the default 30× exaggeration.",
   "",
-  "| tile set | view | levels drawn (of) | level at the storm | field GPU MB | field CPU MB | bricks resident / wanted | samples per frame | frame cost ms |",
-  "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+  "| tile set | view | levels drawn (of) | level at the storm | field GPU MB | field CPU MB | bricks resident / wanted | samples per frame | mean ray path km | rays at the sample cap | frame cost ms |",
+  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
   ...rows.map(
     (r) =>
       `| ${r.set} | ${r.view} | ${r.levelsDrawn.join(", ")} (${r.levels}) | ${r.levelAtStorm < 0 ? "not in view" : r.levelAtStorm} | ` +
       `${mb(r.residentBytes.gpu)} | ${mb(r.residentBytes.cpu)} | ${r.bricks.resident} / ${r.bricks.wanted} | ` +
-      `${(r.samplesPerFrame / 1e6).toFixed(2)} M | ${r.frameMs.toFixed(0)} |`,
+      `${(r.samplesPerFrame / 1e6).toFixed(2)} M | ${r.meanPathKm.toFixed(0)} | ${(100 * r.raysAtSampleCap).toFixed(0)} % | ` +
+      `${r.frameMs.toFixed(0)} |`,
   ),
 ]);
 console.log("bench:scale: wrote docs/bench/scale.json and scale.md");
