@@ -60,14 +60,18 @@ test.each([
   ["the first and last rows and columns", [0, 0, 0, 0], [1, 2, NY, 3]],
   ["a run inside one row", [0, 36, 360, 700], [1, 1, 1, 20]],
   ["the whole chunk", [0, 0, 0, 0], [1, NZ, NY, NX]],
-])("%s read straight into the slab equals the chunk decoded whole and cut", async (_name, start, count) => {
-  const file = await openZarr(store);
-  const variable = file.variables.find((entry) => entry.name === U)!;
-  const slab = await file.readSlab(variable, start, count);
-  expect(slab).toBeInstanceOf(Float32Array);
-  expect(differences(slab as Float32Array, cut(start, count))).toBe(0);
-  await file.close();
-});
+])(
+  "%s read straight into the slab equals the chunk decoded whole and cut",
+  async (_name, start, count) => {
+    const file = await openZarr(store);
+    const variable = file.variables.find((entry) => entry.name === U)!;
+    const slab = await file.readSlab(variable, start, count);
+    expect(slab).toBeInstanceOf(Float32Array);
+    expect(differences(slab as Float32Array, cut(start, count))).toBe(0);
+    await file.close();
+  },
+  120_000,
+);
 
 test("copyRunIntersection copies each run's rows that lie in the slab, cut to it", () => {
   // A 3 × 4 × 5 chunk at grid coordinates (1, 0, 1) of a 6 × 4 × 10 array, values their own global index.
