@@ -412,12 +412,10 @@ async function body(response) {
   }
   const bytes = takeBuffer(length);
   let offset = 0;
-  for await (const part of /** @type {AsyncIterable<Uint8Array>} */ (/** @type {unknown} */ (response.body))) {
-    if (offset + part.length > length) throw new Error(`the body is longer than its Content-Length ${length}`);
+  for await (const part of bodyParts(response)) {
     bytes.set(part, offset);
     offset += part.length;
   }
-  if (offset !== length) throw new Error(`the body ended after ${offset} of ${length} bytes`);
   return bytes;
 }
 

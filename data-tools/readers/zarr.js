@@ -142,6 +142,15 @@ async function fetchChunk(location, store, entry, coords) {
 }
 
 /**
+ * The store key of a chunk read as a stream.
+ * @param {import("./zarr-metadata.js").ZarrArrayEntry} entry
+ * @param {number[]} coords
+ */
+function streamKeyOf(entry, coords) {
+  return `/${entry.variable.name}/${/** @type {(coords: number[]) => string} */ (entry.streamedKey)(coords)}`;
+}
+
+/**
  * A chunk of plain Blosc frames read as a stream and decoded block by block into a pooled buffer, so that its
  * compressed bytes are never held whole; null where the frame's inner compressor is one only numcodecs decodes
  * (the array is then read through zarrita from here on).
@@ -152,7 +161,7 @@ async function fetchChunk(location, store, entry, coords) {
  * @returns {Promise<import("zarrita").Chunk<any> | null>}
  */
 async function streamedChunk(store, entry, coords, context) {
-  const key = `/${entry.variable.name}/${/** @type {(coords: number[]) => string} */ (entry.streamedKey)(coords)}`;
+  const key = streamKeyOf(entry, coords);
   const bytes = await store.stream(key, (parts) => decodeBloscStream(parts, takeBuffer), context);
   if (bytes === null) {
     entry.streamedKey = undefined;
@@ -186,7 +195,7 @@ async function streamedChunk(store, entry, coords, context) {
  */
 async function streamedIntoSlab(location, store, entry, coords, start, count, out) {
   if (!entry.streamedKey) return false;
-  const key = `/${entry.variable.name}/${entry.streamedKey(coords)}`;
+  const key = streamKeyOf(entry, coords);
   const chunkShape = entry.array.chunks;
   const Type = ARRAY_TYPES[entry.variable.type];
   const expected = chunkShape.reduce((a, b) => a * b, 1) * Type.BYTES_PER_ELEMENT;

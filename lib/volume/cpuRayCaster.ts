@@ -11,14 +11,7 @@ import {
   type Ray,
   type ShellBox,
 } from "./shellGeometry";
-import {
-  pageIndexAt,
-  pageLevelAt,
-  sampleNearest,
-  sampleTrilinear,
-  stepPositionsInto,
-  type VolumeValues,
-} from "./cpuSampling";
+import { pageIndexAt, sampleNearest, sampleTrilinear, stepPositionsInto, type VolumeValues } from "./cpuSampling";
 import { lookupTransferFunction, rangeMayBeOpaque } from "./transferFunction";
 import { CELL_TEXELS, cellGridSize } from "../field/cellRanges";
 import { BRICK_COLUMNS } from "../field/brickLayout";
@@ -150,7 +143,8 @@ function stepCellOf(
   cellTexels: Float64Array,
 ): number {
   const pages = volume.pages;
-  const level = pages === undefined ? -1 : pageLevelAt(pages, volume.size, step, texel[0], texel[1]);
+  const page = pages === undefined ? -1 : pageIndexAt(volume.size, texel[0], texel[1]);
+  const level = pages === undefined ? -1 : (step === 0 ? pages.levels0 : pages.levels1)[page];
   if (pages === undefined || level === pages.drawnLevel) {
     cellTexels.set(CELL_TEXELS);
     const key = cellIndex(texel[0], texel[1], texel[2], cells);
@@ -170,7 +164,6 @@ function stepCellOf(
   const [nx, ny] = volume.size;
   const x = Math.min(Math.max(texel[0], 0), nx);
   const y = Math.min(Math.max(texel[1], 0), ny);
-  const page = pageIndexAt(volume.size, x, y);
   const across = Math.ceil(nx / BRICK_COLUMNS);
   const px = page % across;
   const py = (page - px) / across;

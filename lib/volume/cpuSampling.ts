@@ -89,7 +89,7 @@ export function pageIndexAt(size: VolumeValues["size"], x: number, y: number): n
 }
 
 /** The level drawing the drawn-level texel position (x, y) at a step, as the GPU's page table says; −1: no brick. */
-export function pageLevelAt(pages: BrickPages, size: VolumeValues["size"], step: 0 | 1, x: number, y: number): number {
+function pageLevelAt(pages: BrickPages, size: VolumeValues["size"], step: 0 | 1, x: number, y: number): number {
   return (step === 0 ? pages.levels0 : pages.levels1)[pageIndexAt(size, x, y)];
 }
 
